@@ -1,0 +1,98 @@
+//! The trait a model implements to be wrapped as an FMI 2.0 Co-Simulation FMU.
+//! The glue owns the state machine, argument checks, logging, FMU state and the C API;
+//! the model owns its numbers.
+
+use crate::variable::{EnumType, Unit, Variable};
+use serde::{de::DeserializeOwned, Serialize};
+use std::path::PathBuf;
+
+/// What the importer told the FMU at instantiation.
+#[derive(Clone, Debug)]
+pub struct InstantiateContext {
+    pub instance_name: String,
+    /// Decoded `fmuResourceLocation` (a folder), when one was given and could be decoded.
+    pub resource_dir: Option<PathBuf>,
+}
+
+/// `DefaultExperiment` of the model description.
+#[derive(Clone, Copy, Debug)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub tolerance: f64,
+    pub step_size: f64,
+}
+
+/// Severity of a log message from the model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogLevel {
+    Info,
+    Warning,
+    Error,
+}
+
+/// Where a model writes log messages; the glue forwards them to the importer's logger
+/// according to the debug-logging settings (errors always pass).
+pub trait Log {
+    fn log(&mut self, level: LogLevel, category: &'static str, message: &str);
+}
+
+/// The result of a model step that did not complete.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// The model cannot go on from here (diverging state, beyond its validity):
+    /// fmi2Discard. The model keeps its state at `last_time`, the last good point.
+    /// `terminate`: true if the simulation cannot be continued at all.
+    Discard { last_time: f64, reason: String, terminate: bool },
+    /// A hard error (fmi2Error).
+    Error(String),
+}
+
+/// A model that the FMI 2.0 glue can wrap.
+///
+/// `Clone` gives fmi2GetFMUstate; `Serialize`/`DeserializeOwned` give the serialised
+/// FMU state (the glue adds header, version and GUID). The whole model value is the state:
+/// parameters, inputs, continuous state, solver state, monitors. Keep scratch buffers
+/// out of it (`#[serde(skip)]`) or make them cheap to rebuild.
+pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
+    /// `modelName` and `modelIdentifier` (the shared library is `<identifier>.so`).
+    const MODEL_NAME: &'static str;
+    const MODEL_IDENTIFIER: &'static str;
+    const DESCRIPTION: &'static str;
+    const VERSION: &'static str;
+    const AUTHOR: &'static str;
+
+    /// The variable table (value references unique; exactly one `Independent` variable "time").
+    fn variables() -> &'static [Variable<Self>];
+    /// Units used by the table.
+    fn units() -> &'static [Unit];
+    /// Enumeration types used by the table.
+    fn enum_types() -> &'static [&'static EnumType];
+    /// Model-specific log categories (name, description), beside the glue's standard ones.
+    fn log_categories() -> &'static [(&'static str, &'static str)] {
+        &[]
+    }
+    fn default_experiment() -> DefaultExperiment;
+
+    /// A model with all start values (this is what the XML start values are read from).
+    fn new(ctx: &InstantiateContext) -> Self;
+
+    /// fmi2SetupExperiment.
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>);
+
+    /// fmi2ExitInitializationMode: validate parameters (one message per bad parameter,
+    /// naming it, its value and its allowed range), solve the initial state, compute
+    /// calculated parameters and outputs.
+    fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String>;
+
+    /// Called after every successful fmi2Set* call outside Instantiated, so outputs that
+    /// depend on inputs or tunable parameters can be refreshed. Default: nothing.
+    fn after_set(&mut self) {}
+
+    /// fmi2DoStep: advance from `current_time` by `step`. The glue has checked the call
+    /// sequence, `current_time` against the instance time and `step > 0`.
+    fn do_step(&mut self, current_time: f64, step: f64, log: &mut dyn Log) -> Result<(), StepError>;
+
+    /// The model's current time.
+    fn time(&self) -> f64;
+}

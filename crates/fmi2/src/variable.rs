@@ -1,0 +1,113 @@
+//! The variable table: the one place a model declares its FMI variables.
+//!
+//! Each row carries everything FMI needs (value reference, name, causality, variability,
+//! initial, unit, range, description) and the accessor that reads or writes the value in
+//! the model. From the table come the get/set dispatch, the settability rules, the
+//! generated `modelDescription.xml`, the GUID and the generated variable reference.
+//! Start values are *not* written in the table: they are read from a freshly created
+//! model through the getter, so the XML start values and the binary's start values are
+//! the same by construction.
+
+/// FMI 2.0 causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute; `None` means the attribute is absent (inputs, independent).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// An Enumeration type (`TypeDefinitions/SimpleType/Enumeration`). Item values are 1-based
+/// by convention of this project; `items[k]` is `(value, name, description)`.
+#[derive(Debug)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub items: &'static [(i32, &'static str, &'static str)],
+}
+
+/// How a variable's value is read from and written to the model `M`.
+/// `set: None` means the variable cannot be written (outputs, calculated parameters, ...).
+/// A setter returns `Err(message)` to reject a value the table's min/max cannot express
+/// (the glue turns it into fmi2Error with the message logged).
+pub enum Accessor<M> {
+    Real {
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64) -> Result<(), String>>,
+    },
+    Integer {
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32) -> Result<(), String>>,
+    },
+    Boolean {
+        get: fn(&M) -> bool,
+        set: Option<fn(&mut M, bool) -> Result<(), String>>,
+    },
+    String {
+        get: fn(&M) -> &str,
+        set: Option<fn(&mut M, &str) -> Result<(), String>>,
+    },
+    /// Stored and exchanged as fmi2Integer (FMI 2.0 rule).
+    Enumeration {
+        ty: &'static EnumType,
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32) -> Result<(), String>>,
+    },
+}
+
+/// One row of the variable table.
+pub struct Variable<M> {
+    /// Fixed value reference, grouped by subsystem, never renumbered.
+    pub vr: u32,
+    /// Structured name, e.g. `body.roll`, `tyre.fl.Fz`.
+    pub name: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    /// SI unit name (must be declared in `Model::units()`), e.g. "m", "rad", "N/m".
+    pub unit: Option<&'static str>,
+    /// Display unit (declared under that unit), e.g. "deg", "km/h".
+    pub display_unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    pub accessor: Accessor<M>,
+}
+
+/// A display unit: value_display = factor * value_si + offset.
+#[derive(Debug)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// A unit for `UnitDefinitions`: exponents of the SI base units and radian,
+/// in the FMI order kg, m, s, A, K, mol, cd, rad; plus its display units.
+#[derive(Debug)]
+pub struct Unit {
+    pub name: &'static str,
+    pub base: [i32; 8],
+    pub factor: f64,
+    pub display: &'static [DisplayUnit],
+}

@@ -1,0 +1,1 @@
+//! Full-vehicle model (see docs/model.md).
