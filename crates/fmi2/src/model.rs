@@ -43,7 +43,11 @@ pub enum StepError {
     /// The model cannot go on from here (diverging state, beyond its validity):
     /// fmi2Discard. The model keeps its state at `last_time`, the last good point.
     /// `terminate`: true if the simulation cannot be continued at all.
-    Discard { last_time: f64, reason: String, terminate: bool },
+    Discard {
+        last_time: f64,
+        reason: String,
+        terminate: bool,
+    },
     /// A hard error (fmi2Error).
     Error(String),
 }
@@ -91,7 +95,8 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
 
     /// fmi2DoStep: advance from `current_time` by `step`. The glue has checked the call
     /// sequence, `current_time` against the instance time and `step > 0`.
-    fn do_step(&mut self, current_time: f64, step: f64, log: &mut dyn Log) -> Result<(), StepError>;
+    fn do_step(&mut self, current_time: f64, step: f64, log: &mut dyn Log)
+        -> Result<(), StepError>;
 
     /// The model's current time.
     fn time(&self) -> f64;

@@ -46,6 +46,11 @@ pub struct EnumType {
     pub items: &'static [(i32, &'static str, &'static str)],
 }
 
+/// A setter: writes the value into the model or says why it cannot.
+pub type Setter<M, T> = fn(&mut M, T) -> Result<(), String>;
+/// The String setter (its own alias: the `&str` lifetime is per call).
+pub type StrSetter<M> = fn(&mut M, &str) -> Result<(), String>;
+
 /// How a variable's value is read from and written to the model `M`.
 /// `set: None` means the variable cannot be written (outputs, calculated parameters, ...).
 /// A setter returns `Err(message)` to reject a value the table's min/max cannot express
@@ -53,25 +58,25 @@ pub struct EnumType {
 pub enum Accessor<M> {
     Real {
         get: fn(&M) -> f64,
-        set: Option<fn(&mut M, f64) -> Result<(), String>>,
+        set: Option<Setter<M, f64>>,
     },
     Integer {
         get: fn(&M) -> i32,
-        set: Option<fn(&mut M, i32) -> Result<(), String>>,
+        set: Option<Setter<M, i32>>,
     },
     Boolean {
         get: fn(&M) -> bool,
-        set: Option<fn(&mut M, bool) -> Result<(), String>>,
+        set: Option<Setter<M, bool>>,
     },
     String {
         get: fn(&M) -> &str,
-        set: Option<fn(&mut M, &str) -> Result<(), String>>,
+        set: Option<StrSetter<M>>,
     },
     /// Stored and exchanged as fmi2Integer (FMI 2.0 rule).
     Enumeration {
         ty: &'static EnumType,
         get: fn(&M) -> i32,
-        set: Option<fn(&mut M, i32) -> Result<(), String>>,
+        set: Option<Setter<M, i32>>,
     },
 }
 
@@ -110,4 +115,52 @@ pub struct Unit {
     pub base: [i32; 8],
     pub factor: f64,
     pub display: &'static [DisplayUnit],
+}
+
+impl<M> Accessor<M> {
+    /// The FMI element name: `Real`, `Integer`, `Boolean`, `String`, `Enumeration`.
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Accessor::Real { .. } => "Real",
+            Accessor::Integer { .. } => "Integer",
+            Accessor::Boolean { .. } => "Boolean",
+            Accessor::String { .. } => "String",
+            Accessor::Enumeration { .. } => "Enumeration",
+        }
+    }
+
+    /// Whether the table gave this variable a setter.
+    pub fn has_setter(&self) -> bool {
+        match self {
+            Accessor::Real { set, .. } => set.is_some(),
+            Accessor::Integer { set, .. } | Accessor::Enumeration { set, .. } => set.is_some(),
+            Accessor::Boolean { set, .. } => set.is_some(),
+            Accessor::String { set, .. } => set.is_some(),
+        }
+    }
+}
+
+impl<M> Variable<M> {
+    /// `initial` as FMI 2.0 reads it: the table's value, or the default of the
+    /// causality/variability combination when absent (none for inputs and the independent).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        if self.initial.is_some() {
+            return self.initial;
+        }
+        match (self.causality, self.variability) {
+            (Causality::Input | Causality::Independent, _) => None,
+            (_, Variability::Constant) | (Causality::Parameter, _) => Some(Initial::Exact),
+            _ => Some(Initial::Calculated),
+        }
+    }
+
+    /// Whether the XML carries a start value (required for exact/approx and inputs,
+    /// forbidden for calculated and the independent variable).
+    pub fn has_start(&self) -> bool {
+        self.causality == Causality::Input
+            || matches!(
+                self.effective_initial(),
+                Some(Initial::Exact | Initial::Approx)
+            )
+    }
 }

@@ -1,0 +1,944 @@
+//! The FMI 2.0 Co-Simulation C API, generic over the model. An FMU's exports file forwards
+//! each exported symbol here, e.g. `fmi2::api::fmi2DoStep::<MyModel>(c, t, h, flag)`.
+//!
+//! Every function checks its pointers, runs inside `catch_unwind` (a panic poisons the
+//! instance: fmi2Fatal), checks the state machine and then calls the safe [`Instance`].
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+#![deny(unsafe_op_in_unsafe_fn)]
+
+use crate::description::guid;
+use crate::instance::{mask, Instance, SetValue, State};
+use crate::log::{CallbackSink, LogSink, Logger};
+use crate::model::{InstantiateContext, Model};
+use crate::state::{self, Snapshot};
+use crate::types::fmi2Status::*;
+use crate::types::*;
+use crate::uri::resource_dir_from_uri;
+use std::any::Any;
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr::null_mut;
+
+fn panic_text(payload: &(dyn Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_owned()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "(non-string panic payload)".to_owned()
+    }
+}
+
+/// `s` as text; NULL gives None, invalid UTF-8 is replaced rather than refused.
+///
+/// # Safety
+/// `s` is NULL or a NUL-terminated string.
+unsafe fn text(s: fmi2String) -> Option<String> {
+    // SAFETY: caller contract.
+    (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
+}
+
+/// A slice of `n` elements; `n == 0` needs no pointer, NULL with `n > 0` gives None.
+///
+/// # Safety
+/// `p` is NULL or points to `n` valid elements.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() || n > isize::MAX as usize / size_of::<T>().max(1) {
+        None
+    } else {
+        // SAFETY: caller contract, size checked above.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// # Safety
+/// As [`slice`], and the elements are writable and not aliased.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() || n > isize::MAX as usize / size_of::<T>().max(1) {
+        None
+    } else {
+        // SAFETY: caller contract, size checked above.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+/// The frame of every function taking an instance: NULL check, panic guard, state check.
+///
+/// # Safety
+/// `c` is NULL or a live instance of `M` from [`fmi2Instantiate`].
+unsafe fn with_instance<M: Model>(
+    c: fmi2Component,
+    func: &str,
+    allowed: u32,
+    f: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Error;
+    }
+    let ptr = c.cast::<Instance<M>>();
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: caller contract; the importer does not call one instance concurrently.
+        let inst = unsafe { &mut *ptr };
+        if let Err(status) = inst.check_state(func, allowed) {
+            return status;
+        }
+        let status = f(inst);
+        inst.escalate(status)
+    }));
+    result.unwrap_or_else(|payload| {
+        // SAFETY: as above; the borrow inside the closure ended with the unwind.
+        let inst = unsafe { &mut *ptr };
+        inst.core.state = State::Fatal;
+        let message = format!("{func}: panic: {}", panic_text(&*payload));
+        // Even a panicking logger must not unwind into C.
+        let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.glue(fmi2Fatal, &message)));
+        fmi2Fatal
+    })
+}
+
+const NULL_ARRAY: &str = "NULL array with nvr > 0";
+
+// ---- platform and version ----
+
+pub fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+// ---- instantiation ----
+
+/// fmi2Instantiate with a Rust log sink instead of C callbacks (tests, Rust hosts); the
+/// checks are the same. Returns NULL (after logging why) when instantiation is refused.
+pub fn instantiate_with_sink<M: Model>(
+    instance_name: Option<&str>,
+    fmu_type: fmi2Type,
+    fmu_guid: Option<&str>,
+    resource_location: Option<&str>,
+    sink: Box<dyn LogSink>,
+    logging_on: bool,
+) -> fmi2Component {
+    let mut sink = sink;
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let name = instance_name.unwrap_or("");
+        let expected = guid::<M>();
+        let refusal = if name.is_empty() {
+            Some("fmi2Instantiate: instanceName is NULL or empty".to_owned())
+        } else if fmu_type != fmi2Type::fmi2CoSimulation {
+            Some(format!("fmi2Instantiate: fmuType {} is not fmi2CoSimulation; this FMU supports Co-Simulation only", fmu_type.0))
+        } else if fmu_guid != Some(expected.as_str()) {
+            Some(format!(
+                "fmi2Instantiate: GUID {} does not match this FMU's {expected}",
+                fmu_guid.unwrap_or("(NULL)")
+            ))
+        } else {
+            None
+        };
+        if let Some(message) = refusal {
+            sink.log(name, fmi2Error, crate::log::LOG_STATUS_ERROR, &message);
+            return Err(sink);
+        }
+        let (resource_dir, warning) = match resource_location.map(resource_dir_from_uri) {
+            Some(Ok(dir)) => (Some(dir), None),
+            Some(Err(m)) => (None, Some(m)),
+            None => (None, Some("no fmuResourceLocation given".to_owned())),
+        };
+        let ctx = InstantiateContext {
+            instance_name: name.to_owned(),
+            resource_dir,
+        };
+        let mut inst = Instance::<M>::new(ctx, expected, sink, logging_on);
+        if let Some(w) = warning {
+            // Delivered whatever the debug settings: the model may miss its resources.
+            inst.logger.always(
+                fmi2Warning,
+                &format!("fmi2Instantiate: {w}; resources unavailable"),
+            );
+        }
+        Ok(Box::into_raw(Box::new(inst)).cast())
+    }));
+    match result {
+        Ok(Ok(c)) => c,
+        Ok(Err(_)) => null_mut(),
+        Err(payload) => {
+            // The sink moved into the closure; the panic message goes to stderr via the hook.
+            let _ = panic_text(&*payload);
+            null_mut()
+        }
+    }
+}
+
+/// # Safety
+/// Arguments as the FMI 2.0 standard says: strings NULL or NUL-terminated, `functions` NULL
+/// or valid.
+pub unsafe fn fmi2Instantiate<M: Model>(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return null_mut();
+    }
+    // SAFETY: non-NULL, valid by the caller contract.
+    let f = unsafe { *functions };
+    if f.logger.is_none() {
+        return null_mut();
+    }
+    let sink = CallbackSink {
+        logger: f.logger,
+        environment: f.componentEnvironment,
+    };
+    // SAFETY: caller contract on the strings.
+    let (name, guid, uri) =
+        unsafe { (text(instanceName), text(fmuGUID), text(fmuResourceLocation)) };
+    instantiate_with_sink::<M>(
+        name.as_deref(),
+        fmuType,
+        guid.as_deref(),
+        uri.as_deref(),
+        Box::new(sink),
+        loggingOn != fmi2False,
+    )
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; it is dead afterwards.
+pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    // SAFETY: caller contract; freed exactly once.
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        drop(unsafe { Box::from_raw(c.cast::<Instance<M>>()) })
+    }));
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `categories` NULL or `nCategories` strings.
+pub unsafe fn fmi2SetDebugLogging<M: Model>(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::SET_DEBUG_LOGGING, |inst| {
+            let Some(list) = slice(categories, nCategories) else {
+                return inst.fail(F, fmi2Error, "categories is NULL with nCategories > 0");
+            };
+            let mut names = Vec::with_capacity(list.len());
+            for p in list {
+                match text(*p) {
+                    Some(n) => names.push(n),
+                    None => return inst.fail(F, fmi2Error, "a category is NULL"),
+                }
+            }
+            inst.set_debug_logging(loggingOn != fmi2False, &names)
+        })
+    }
+}
+
+// ---- life cycle ----
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2SetupExperiment<M: Model>(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    let tolerance = (toleranceDefined != fmi2False).then_some(tolerance);
+    let stop = (stopTimeDefined != fmi2False).then_some(stopTime);
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |inst| {
+            inst.setup_experiment(tolerance, startTime, stop)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(
+            c,
+            "fmi2EnterInitializationMode",
+            mask::ENTER_INITIALIZATION_MODE,
+            |inst| inst.enter_initialization_mode(),
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(
+            c,
+            "fmi2ExitInitializationMode",
+            mask::EXIT_INITIALIZATION_MODE,
+            |inst| inst.exit_initialization_mode(),
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe { with_instance::<M>(c, "fmi2Terminate", mask::TERMINATE, |inst| inst.terminate()) }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe { with_instance::<M>(c, "fmi2Reset", mask::RESET, |inst| inst.reset()) }
+}
+
+// ---- get and set ----
+
+/// The frame of the four getters: state check, then the arrays (NULL only with nvr == 0).
+///
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements.
+unsafe fn get_frame<M: Model, T>(
+    c: fmi2Component,
+    func: &str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    f: impl FnOnce(&mut Instance<M>, &[u32], &mut [T]) -> fmi2Status,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, func, mask::GET, |inst| {
+            match (slice(vr, nvr), slice_mut(value, nvr)) {
+                (Some(vrs), Some(out)) => f(inst, vrs, out),
+                _ => inst.fail(func, fmi2Error, NULL_ARRAY),
+            }
+        })
+    }
+}
+
+/// The frame of the four setters, as [`get_frame`].
+///
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements.
+unsafe fn set_frame<M: Model, T>(
+    c: fmi2Component,
+    func: &str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    f: impl FnOnce(&mut Instance<M>, &[u32], &[T]) -> fmi2Status,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, func, mask::SET, |inst| {
+            match (slice(vr, nvr), slice(value, nvr)) {
+                (Some(vrs), Some(values)) => f(inst, vrs, values),
+                _ => inst.fail(func, fmi2Error, NULL_ARRAY),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements.
+pub unsafe fn fmi2GetReal<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        get_frame::<M, _>(c, "fmi2GetReal", vr, nvr, value, |inst, vrs, out| {
+            inst.get_real(vrs, out)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements.
+pub unsafe fn fmi2GetInteger<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        get_frame::<M, _>(c, "fmi2GetInteger", vr, nvr, value, |inst, vrs, out| {
+            inst.get_integer(vrs, out)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements.
+pub unsafe fn fmi2GetBoolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        get_frame::<M, _>(c, "fmi2GetBoolean", vr, nvr, value, |inst, vrs, out| {
+            let mut values = vec![false; vrs.len()];
+            let status = inst.get_boolean(vrs, &mut values);
+            for (o, v) in out.iter_mut().zip(values) {
+                *o = if v { fmi2True } else { fmi2False };
+            }
+            status
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements.
+pub unsafe fn fmi2GetString<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        get_frame::<M, _>(c, "fmi2GetString", vr, nvr, value, |inst, vrs, out| {
+            inst.get_string(vrs, out)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements.
+pub unsafe fn fmi2SetReal<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2SetReal";
+    // SAFETY: caller contract.
+    unsafe {
+        set_frame::<M, _>(c, F, vr, nvr, value, |inst, vrs, values| {
+            inst.set_values(F, vrs, values.iter().map(|x| SetValue::Real(*x)))
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements.
+pub unsafe fn fmi2SetInteger<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    // SAFETY: caller contract.
+    unsafe {
+        set_frame::<M, _>(c, F, vr, nvr, value, |inst, vrs, values| {
+            inst.set_values(F, vrs, values.iter().map(|x| SetValue::Integer(*x)))
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements.
+pub unsafe fn fmi2SetBoolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2SetBoolean";
+    // SAFETY: caller contract.
+    unsafe {
+        set_frame::<M, _>(c, F, vr, nvr, value, |inst, vrs, values| {
+            inst.set_values(
+                F,
+                vrs,
+                values.iter().map(|x| SetValue::Boolean(*x != fmi2False)),
+            )
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; arrays NULL or of `nvr` elements, each string NULL
+/// or NUL-terminated. The strings are copied before the model sees them.
+pub unsafe fn fmi2SetString<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetString";
+    // SAFETY: caller contract.
+    unsafe {
+        set_frame::<M, _>(c, F, vr, nvr, value, |inst, vrs, values| {
+            let mut strings = Vec::with_capacity(vrs.len());
+            for (r, p) in vrs.iter().zip(values) {
+                match text(*p) {
+                    Some(s) => strings.push(s),
+                    None => {
+                        return inst.fail(
+                            F,
+                            fmi2Error,
+                            &format!("NULL string for value reference {r}"),
+                        )
+                    }
+                }
+            }
+            inst.set_values(F, vrs, strings.iter().map(|s| SetValue::Str(s)))
+        })
+    }
+}
+
+// ---- FMU state ----
+
+/// The snapshot behind `state`, refused when NULL or not one of ours.
+///
+/// # Safety
+/// `state` is NULL or an FMU state of `M` from this FMU.
+unsafe fn snapshot<'a, M: Model>(
+    inst: &mut Instance<M>,
+    func: &str,
+    state: fmi2FMUstate,
+) -> Result<&'a mut Snapshot<M>, fmi2Status> {
+    let p = state.cast::<Snapshot<M>>();
+    // SAFETY: caller contract.
+    match unsafe { p.as_mut() } {
+        Some(s) if s.is_valid() => Ok(s),
+        Some(_) => Err(inst.fail(
+            func,
+            fmi2Error,
+            "FMUstate is not a live FMU state of this FMU",
+        )),
+        None => Err(inst.fail(func, fmi2Error, "FMUstate is NULL")),
+    }
+}
+
+/// Stores `core` in `*out`, reusing the state already there (the standard's GetFMUstate rule).
+///
+/// # Safety
+/// `out` is NULL or points to NULL or to an FMU state of `M`.
+unsafe fn store_state<M: Model>(
+    inst: &mut Instance<M>,
+    func: &str,
+    out: *mut fmi2FMUstate,
+    core: crate::instance::Core<M>,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    let Some(slot) = (unsafe { out.as_mut() }) else {
+        return inst.fail(func, fmi2Error, "FMUstate pointer is NULL");
+    };
+    if slot.is_null() {
+        *slot = Box::into_raw(Box::new(Snapshot::new(core))).cast();
+        return fmi2OK;
+    }
+    // SAFETY: caller contract.
+    match unsafe { snapshot::<M>(inst, func, *slot) } {
+        Ok(s) => {
+            s.core = core;
+            fmi2OK
+        }
+        Err(status) => status,
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `FMUstate` NULL or pointing to NULL or to a state of `M`.
+pub unsafe fn fmi2GetFMUstate<M: Model>(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
+            let core = inst.core.clone();
+            store_state(inst, F, FMUstate, core)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `FMUstate` NULL or a state of `M`.
+pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
+            match snapshot::<M>(inst, F, FMUstate) {
+                Ok(s) => {
+                    inst.core = s.core.clone();
+                    fmi2OK
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `FMUstate` NULL or pointing to NULL or to a state of `M`.
+pub unsafe fn fmi2FreeFMUstate<M: Model>(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
+            let Some(slot) = FMUstate.as_mut() else {
+                return fmi2OK;
+            };
+            if slot.is_null() {
+                return fmi2OK;
+            }
+            match snapshot::<M>(inst, F, *slot) {
+                Ok(s) => {
+                    s.invalidate();
+                    drop(Box::from_raw(slot.cast::<Snapshot<M>>()));
+                    *slot = null_mut();
+                    fmi2OK
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `FMUstate` NULL or a state of `M`; `size` NULL or writable.
+pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
+            let s = match snapshot::<M>(inst, F, FMUstate) {
+                Ok(s) => s,
+                Err(status) => return status,
+            };
+            let Some(size) = size.as_mut() else {
+                return inst.fail(F, fmi2Error, "size is NULL");
+            };
+            match state::serialize(&s.core, &inst.guid) {
+                Ok(bytes) => {
+                    *size = bytes.len();
+                    fmi2OK
+                }
+                Err(m) => inst.fail(F, fmi2Error, &m),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `FMUstate` NULL or a state of `M`; `serializedState`
+/// NULL or `size` writable bytes.
+pub unsafe fn fmi2SerializeFMUstate<M: Model>(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
+            let s = match snapshot::<M>(inst, F, FMUstate) {
+                Ok(s) => s,
+                Err(status) => return status,
+            };
+            let bytes = match state::serialize(&s.core, &inst.guid) {
+                Ok(b) => b,
+                Err(m) => return inst.fail(F, fmi2Error, &m),
+            };
+            if size < bytes.len() {
+                return inst.fail(
+                    F,
+                    fmi2Error,
+                    &format!("buffer of {size} bytes, the state needs {}", bytes.len()),
+                );
+            }
+            match slice_mut(serializedState.cast::<u8>(), bytes.len()) {
+                Some(out) => {
+                    out.copy_from_slice(&bytes);
+                    fmi2OK
+                }
+                None => inst.fail(F, fmi2Error, "serializedState is NULL"),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `serializedState` NULL or `size` bytes; `FMUstate`
+/// NULL or pointing to NULL or to a state of `M` (which is then reused).
+pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
+            let Some(bytes) = slice(serializedState.cast::<u8>(), size) else {
+                return inst.fail(F, fmi2Error, "serializedState is NULL with size > 0");
+            };
+            match state::deserialize::<M>(bytes, &inst.guid) {
+                Ok(core) => store_state(inst, F, FMUstate, core),
+                Err(m) => inst.fail(F, fmi2Error, &m),
+            }
+        })
+    }
+}
+
+// ---- unsupported derivatives ----
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetDirectionalDerivative";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::UNSUPPORTED, |inst| {
+            inst.fail(
+                F,
+                fmi2Error,
+                "not supported (providesDirectionalDerivative=\"false\")",
+            )
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2SetRealInputDerivatives";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::UNSUPPORTED, |inst| {
+            inst.fail(
+                F,
+                fmi2Error,
+                "not supported (canInterpolateInputs=\"false\")",
+            )
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::UNSUPPORTED, |inst| {
+            inst.fail(
+                F,
+                fmi2Error,
+                "not supported (maxOutputDerivativeOrder=\"0\")",
+            )
+        })
+    }
+}
+
+// ---- stepping ----
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2DoStep<M: Model>(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, "fmi2DoStep", mask::DO_STEP, |inst| {
+            inst.do_step(currentCommunicationPoint, communicationStepSize)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2CancelStep<M: Model>(c: fmi2Component) -> fmi2Status {
+    const F: &str = "fmi2CancelStep";
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::UNSUPPORTED, |inst| {
+            inst.fail(
+                F,
+                fmi2Error,
+                "not supported: fmi2DoStep never returns fmi2Pending",
+            )
+        })
+    }
+}
+
+// ---- status ----
+
+/// The frame of the five status getters: NULL check, then `read` gives the value or None
+/// for a kind this FMU does not report (fmi2Discard with a log line).
+///
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `value` NULL or writable.
+unsafe fn status_getter<M: Model, T>(
+    c: fmi2Component,
+    func: &str,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    read: impl FnOnce(&Instance<M>, fmi2StatusKind) -> Option<T>,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, func, mask::STATUS, |inst| {
+            let Some(slot) = value.as_mut() else {
+                return inst.fail(func, fmi2Error, "value is NULL");
+            };
+            match read(inst, kind) {
+                Some(v) => {
+                    *slot = v;
+                    fmi2OK
+                }
+                None => inst.fail(
+                    func,
+                    fmi2Discard,
+                    &format!("status kind {} is not provided by this FMU", kind.0),
+                ),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `value` NULL or writable.
+pub unsafe fn fmi2GetStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        status_getter::<M, _>(c, "fmi2GetStatus", s, value, |inst, k| {
+            (k == fmi2StatusKind::fmi2DoStepStatus).then_some(inst.core.last_step_status)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `value` NULL or writable.
+pub unsafe fn fmi2GetRealStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        status_getter::<M, _>(c, "fmi2GetRealStatus", s, value, |inst, k| {
+            (k == fmi2StatusKind::fmi2LastSuccessfulTime).then_some(inst.core.last_successful_time)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `value` NULL or writable.
+pub unsafe fn fmi2GetIntegerStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe { status_getter::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", s, value, |_, _| None) }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `value` NULL or writable.
+pub unsafe fn fmi2GetBooleanStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        status_getter::<M, _>(c, "fmi2GetBooleanStatus", s, value, |inst, k| {
+            (k == fmi2StatusKind::fmi2Terminated).then_some(if inst.core.terminated {
+                fmi2True
+            } else {
+                fmi2False
+            })
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `value` NULL or writable.
+pub unsafe fn fmi2GetStringStatus<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe { status_getter::<M, fmi2String>(c, "fmi2GetStringStatus", s, value, |_, _| None) }
+}
+
+/// The logger an instance was created with (tests inspect the filter through it).
+///
+/// # Safety
+/// `c` is a live instance of `M`.
+pub unsafe fn logger<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Logger> {
+    // SAFETY: caller contract.
+    unsafe { c.cast::<Instance<M>>().as_mut().map(|i| &mut i.logger) }
+}

@@ -1,0 +1,527 @@
+//! One FMU instance: the state machine, the settability rules and argument checks, in safe
+//! Rust over slices. `api` turns C pointers into these calls.
+
+use crate::log::{Filter, LogSink, Logger, ModelLog};
+use crate::model::{InstantiateContext, Model, StepError};
+use crate::types::fmi2Status::{self, *};
+use crate::variable::{Accessor, Causality, Initial, Variability, Variable};
+use serde::{Deserialize, Serialize};
+use std::ffi::CString;
+
+/// The FMI 2.0 Co-Simulation states (plus Fatal: poisoned, only FreeInstance).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl State {
+    pub const fn bit(self) -> u32 {
+        1 << self as u32
+    }
+}
+
+/// The states each API function is allowed in (cf. Reference-FMUs `MASK_fmi2DoStep`).
+pub mod mask {
+    use super::State::*;
+    pub const ALL_BUT_FATAL: u32 = Instantiated.bit()
+        | InitializationMode.bit()
+        | StepComplete.bit()
+        | StepFailed.bit()
+        | Terminated.bit()
+        | Error.bit();
+    pub const SET_DEBUG_LOGGING: u32 = ALL_BUT_FATAL;
+    pub const SETUP_EXPERIMENT: u32 = Instantiated.bit();
+    pub const ENTER_INITIALIZATION_MODE: u32 = Instantiated.bit();
+    pub const EXIT_INITIALIZATION_MODE: u32 = InitializationMode.bit();
+    pub const DO_STEP: u32 = StepComplete.bit();
+    pub const TERMINATE: u32 = StepComplete.bit() | StepFailed.bit() | Error.bit();
+    pub const RESET: u32 = ALL_BUT_FATAL;
+    pub const GET: u32 =
+        InitializationMode.bit() | StepComplete.bit() | StepFailed.bit() | Terminated.bit();
+    pub const SET: u32 = Instantiated.bit() | InitializationMode.bit() | StepComplete.bit();
+    pub const FMU_STATE: u32 = ALL_BUT_FATAL;
+    pub const STATUS: u32 = StepComplete.bit() | StepFailed.bit() | Terminated.bit() | Error.bit();
+    /// Functions the FMU does not support: they pass the state check and then say so.
+    pub const UNSUPPORTED: u32 = ALL_BUT_FATAL;
+}
+
+/// Everything an FMU state snapshot restores: the model and the glue's own bookkeeping.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct Core<M> {
+    pub model: M,
+    pub state: State,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub last_successful_time: f64,
+    /// The model said the simulation cannot go on (fmi2Terminated status).
+    pub terminated: bool,
+    /// The status of the last fmi2DoStep (fmi2DoStepStatus).
+    pub last_step_status: fmi2Status,
+}
+
+impl<M: Model> Core<M> {
+    fn fresh(ctx: &InstantiateContext) -> Self {
+        let model = M::new(ctx);
+        let t = model.time();
+        Core {
+            model,
+            state: State::Instantiated,
+            start_time: t,
+            stop_time: None,
+            tolerance: None,
+            last_successful_time: t,
+            terminated: false,
+            last_step_status: fmi2OK,
+        }
+    }
+}
+
+/// A value handed to fmi2Set*, before it is checked against the variable.
+#[derive(Clone, Copy, Debug)]
+pub enum SetValue<'a> {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    Str(&'a str),
+}
+
+impl SetValue<'_> {
+    fn type_name(&self) -> &'static str {
+        match self {
+            SetValue::Real(_) => "Real",
+            SetValue::Integer(_) => "Integer",
+            SetValue::Boolean(_) => "Boolean",
+            SetValue::Str(_) => "String",
+        }
+    }
+}
+
+pub struct Instance<M: Model> {
+    pub ctx: InstantiateContext,
+    pub guid: String,
+    pub logger: Logger,
+    /// (value reference, row in `M::variables()`), sorted by value reference.
+    lookup: Vec<(u32, usize)>,
+    /// Backing store of the pointers the last fmi2GetString returned.
+    strings: Vec<CString>,
+    pub core: Core<M>,
+}
+
+/// Whether `v` may be set in `state` (FMI 2.0 CS, section 4.2.4 state machine).
+pub fn settable<M>(v: &Variable<M>, state: State) -> bool {
+    let input = v.causality == Causality::Input;
+    let initial = v.effective_initial();
+    let non_constant = v.variability != Variability::Constant;
+    match state {
+        State::Instantiated => {
+            input || (non_constant && matches!(initial, Some(Initial::Exact | Initial::Approx)))
+        }
+        State::InitializationMode => input || (non_constant && initial == Some(Initial::Exact)),
+        State::StepComplete => {
+            input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+        }
+        _ => false,
+    }
+}
+
+fn range_text(min: Option<f64>, max: Option<f64>) -> String {
+    let lo = min.map_or("-inf".to_owned(), |m| m.to_string());
+    let hi = max.map_or("inf".to_owned(), |m| m.to_string());
+    format!("[{lo}, {hi}]")
+}
+
+impl<M: Model> Instance<M> {
+    /// A new instance; `ctx.instance_name` must be non-empty (checked by the caller).
+    pub fn new(
+        ctx: InstantiateContext,
+        guid: String,
+        sink: Box<dyn LogSink>,
+        logging_on: bool,
+    ) -> Self {
+        let mut lookup: Vec<(u32, usize)> = M::variables()
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (v.vr, k))
+            .collect();
+        lookup.sort_unstable();
+        Instance {
+            logger: Logger {
+                instance_name: ctx.instance_name.clone(),
+                sink,
+                filter: Filter::new::<M>(logging_on),
+            },
+            core: Core::fresh(&ctx),
+            ctx,
+            guid,
+            lookup,
+            strings: Vec::new(),
+        }
+    }
+
+    pub fn state(&self) -> State {
+        self.core.state
+    }
+
+    /// Logs "<func>: <message>" with `status` and returns it; fmi2Error and worse also move
+    /// the state machine (Error accepts only reset/terminate/free/status/state functions).
+    pub fn fail(&mut self, func: &str, status: fmi2Status, message: &str) -> fmi2Status {
+        self.logger.glue(status, &format!("{func}: {message}"));
+        self.escalate(status)
+    }
+
+    /// Applies the state consequence of a returned status.
+    pub fn escalate(&mut self, status: fmi2Status) -> fmi2Status {
+        match status {
+            fmi2Error if self.core.state != State::Fatal => self.core.state = State::Error,
+            fmi2Fatal => self.core.state = State::Fatal,
+            _ => {}
+        }
+        status
+    }
+
+    /// The state check every function starts with.
+    pub fn check_state(&mut self, func: &str, allowed: u32) -> Result<(), fmi2Status> {
+        if allowed & self.core.state.bit() != 0 {
+            return Ok(());
+        }
+        let message = format!("illegal call sequence (in state {:?})", self.core.state);
+        Err(self.fail(func, fmi2Error, &message))
+    }
+
+    fn variable(&self, vr: u32) -> Result<&'static Variable<M>, String> {
+        match self.lookup.binary_search_by_key(&vr, |(v, _)| *v) {
+            Ok(k) => Ok(&M::variables()[self.lookup[k].1]),
+            Err(_) => Err(format!("unknown value reference {vr}")),
+        }
+    }
+
+    // ---- debug logging ----
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> fmi2Status {
+        match self.logger.filter.set(on, categories) {
+            Ok(()) => fmi2OK,
+            Err(m) => self.fail("fmi2SetDebugLogging", fmi2Error, &m),
+        }
+    }
+
+    // ---- life cycle ----
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> fmi2Status {
+        const F: &str = "fmi2SetupExperiment";
+        if !start_time.is_finite() || tolerance.is_some_and(|t| !t.is_finite() || t <= 0.0) {
+            return self.fail(
+                F,
+                fmi2Error,
+                &format!("bad tolerance {tolerance:?} or start time {start_time}"),
+            );
+        }
+        if let Some(stop) = stop_time {
+            if !stop.is_finite() || stop < start_time {
+                return self.fail(
+                    F,
+                    fmi2Error,
+                    &format!("stop time {stop} before start time {start_time}"),
+                );
+            }
+        }
+        self.core
+            .model
+            .setup_experiment(tolerance, start_time, stop_time);
+        self.core.start_time = start_time;
+        self.core.stop_time = stop_time;
+        self.core.tolerance = tolerance;
+        self.core.last_successful_time = self.core.model.time();
+        fmi2OK
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
+        self.core.state = State::InitializationMode;
+        fmi2OK
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
+        let mut log = ModelLog {
+            logger: &mut self.logger,
+            worst: fmi2OK,
+        };
+        let result = self.core.model.exit_initialization(&mut log);
+        let worst = log.worst;
+        match result {
+            Ok(()) => {
+                self.core.state = State::StepComplete;
+                self.core.last_successful_time = self.core.model.time();
+                worst
+            }
+            Err(m) => self.fail("fmi2ExitInitializationMode", fmi2Error, &m),
+        }
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
+        const F: &str = "fmi2DoStep";
+        let now = self.core.model.time();
+        // Importers accumulate t += h, so allow for their rounding.
+        let tol = 1e-9 * now.abs().max(1.0) + 1e-12;
+        if !t.is_finite() || (t - now).abs() > tol {
+            return self.fail(
+                F,
+                fmi2Error,
+                &format!("currentCommunicationPoint {t} differs from the instance time {now}"),
+            );
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return self.fail(
+                F,
+                fmi2Error,
+                &format!("communicationStepSize {h} must be positive"),
+            );
+        }
+        if let Some(stop) = self.core.stop_time {
+            if now + h > stop + tol {
+                return self.fail(
+                    F,
+                    fmi2Error,
+                    &format!("step to {} goes past the stop time {stop}", now + h),
+                );
+            }
+        }
+        let mut log = ModelLog {
+            logger: &mut self.logger,
+            worst: fmi2OK,
+        };
+        let result = self.core.model.do_step(now, h, &mut log);
+        let worst = log.worst;
+        match result {
+            Ok(()) => {
+                self.core.last_successful_time = self.core.model.time();
+                self.core.last_step_status = worst;
+                worst
+            }
+            Err(StepError::Discard {
+                last_time,
+                reason,
+                terminate,
+            }) => {
+                self.core.state = State::StepFailed;
+                self.core.last_successful_time = last_time;
+                self.core.terminated = terminate;
+                self.core.last_step_status = fmi2Discard;
+                self.fail(
+                    F,
+                    fmi2Discard,
+                    &format!("step from {now} by {h} discarded at {last_time}: {reason}"),
+                )
+            }
+            Err(StepError::Error(m)) => {
+                self.core.last_step_status = fmi2Error;
+                self.fail(F, fmi2Error, &m)
+            }
+        }
+    }
+
+    pub fn terminate(&mut self) -> fmi2Status {
+        self.core.state = State::Terminated;
+        fmi2OK
+    }
+
+    /// Back to Instantiated with every start value: a freshly created model.
+    pub fn reset(&mut self) -> fmi2Status {
+        self.core = Core::fresh(&self.ctx);
+        self.strings.clear();
+        fmi2OK
+    }
+
+    // ---- get ----
+
+    /// Reads every `vrs[k]` into `out[k]` with `read`, which returns None for a variable of
+    /// another type; stops at the first problem.
+    fn get_each<T>(
+        &mut self,
+        func: &str,
+        vrs: &[u32],
+        out: &mut [T],
+        type_name: &str,
+        read: impl Fn(&Accessor<M>, &M) -> Option<T>,
+    ) -> fmi2Status {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = match self.variable(*vr) {
+                Ok(v) => v,
+                Err(m) => return self.fail(func, fmi2Error, &m),
+            };
+            match read(&v.accessor, &self.core.model) {
+                Some(x) => *slot = x,
+                None => {
+                    let m = format!(
+                        "{} (vr {vr}) is a {} variable, not {type_name}",
+                        v.name,
+                        v.accessor.type_name()
+                    );
+                    return self.fail(func, fmi2Error, &m);
+                }
+            }
+        }
+        fmi2OK
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        self.get_each("fmi2GetReal", vrs, out, "Real", |a, m| match a {
+            Accessor::Real { get, .. } => Some(get(m)),
+            _ => None,
+        })
+    }
+
+    /// Integers and Enumerations (FMI 2.0 exchanges Enumerations as fmi2Integer).
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        self.get_each("fmi2GetInteger", vrs, out, "Integer", |a, m| match a {
+            Accessor::Integer { get, .. } | Accessor::Enumeration { get, .. } => Some(get(m)),
+            _ => None,
+        })
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> fmi2Status {
+        self.get_each("fmi2GetBoolean", vrs, out, "Boolean", |a, m| match a {
+            Accessor::Boolean { get, .. } => Some(get(m)),
+            _ => None,
+        })
+    }
+
+    /// Strings as C pointers, valid until the next fmi2GetString or Reset/FreeInstance.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const std::ffi::c_char]) -> fmi2Status {
+        let mut values = vec![CString::default(); vrs.len()];
+        let status = self.get_each(
+            "fmi2GetString",
+            vrs,
+            &mut values,
+            "String",
+            |a, m| match a {
+                Accessor::String { get, .. } => Some(crate::log::c_string(get(m))),
+                _ => None,
+            },
+        );
+        if status != fmi2OK {
+            return status;
+        }
+        // Moving a CString does not move its heap buffer, so the pointers stay valid.
+        self.strings = values;
+        for (slot, s) in out.iter_mut().zip(&self.strings) {
+            *slot = s.as_ptr();
+        }
+        fmi2OK
+    }
+
+    // ---- set ----
+
+    fn set_one(&mut self, vr: u32, value: SetValue) -> Result<(), String> {
+        let v = self.variable(vr)?;
+        let wrong_type = || {
+            format!(
+                "{} (vr {vr}) is a {} variable, not {}",
+                v.name,
+                v.accessor.type_name(),
+                value.type_name()
+            )
+        };
+        let state = self.core.state;
+        // Type first, so a wrong-type call is reported as such whatever the state.
+        let type_ok = matches!(
+            (&v.accessor, value),
+            (Accessor::Real { .. }, SetValue::Real(_))
+                | (
+                    Accessor::Integer { .. } | Accessor::Enumeration { .. },
+                    SetValue::Integer(_)
+                )
+                | (Accessor::Boolean { .. }, SetValue::Boolean(_))
+                | (Accessor::String { .. }, SetValue::Str(_))
+        );
+        if !type_ok {
+            return Err(wrong_type());
+        }
+        if !settable(v, state) {
+            return Err(format!(
+                "{}: cannot be set in {state:?} ({:?}, {:?})",
+                v.name, v.causality, v.variability
+            ));
+        }
+        let out_of_range = |x: f64| v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m);
+        let range_error = |x: &dyn std::fmt::Display| {
+            format!(
+                "{}: value {x} outside the range {}",
+                v.name,
+                range_text(v.min, v.max)
+            )
+        };
+        let no_setter = || format!("{}: has no setter", v.name);
+        let model = &mut self.core.model;
+        let result = match (&v.accessor, value) {
+            (Accessor::Real { set, .. }, SetValue::Real(x)) => {
+                if !x.is_finite() {
+                    return Err(format!("{}: value {x} is not finite", v.name));
+                }
+                if out_of_range(x) {
+                    return Err(range_error(&x));
+                }
+                set.ok_or_else(no_setter)?(model, x)
+            }
+            (Accessor::Integer { set, .. }, SetValue::Integer(x)) => {
+                if out_of_range(f64::from(x)) {
+                    return Err(range_error(&x));
+                }
+                set.ok_or_else(no_setter)?(model, x)
+            }
+            (Accessor::Enumeration { ty, set, .. }, SetValue::Integer(x)) => {
+                if !ty.items.iter().any(|(value, _, _)| *value == x) {
+                    let items: Vec<String> = ty
+                        .items
+                        .iter()
+                        .map(|(value, name, _)| format!("{value} ({name})"))
+                        .collect();
+                    return Err(format!(
+                        "{}: {x} is not an item of {} [{}]",
+                        v.name,
+                        ty.name,
+                        items.join(", ")
+                    ));
+                }
+                set.ok_or_else(no_setter)?(model, x)
+            }
+            (Accessor::Boolean { set, .. }, SetValue::Boolean(x)) => {
+                set.ok_or_else(no_setter)?(model, x)
+            }
+            (Accessor::String { set, .. }, SetValue::Str(x)) => {
+                set.ok_or_else(no_setter)?(model, x)
+            }
+            _ => return Err(wrong_type()),
+        };
+        result.map_err(|m| format!("{}: {m}", v.name))
+    }
+
+    /// Sets `vrs[k]` to `values[k]`; stops at the first rejected value. After success outside
+    /// Instantiated the model refreshes what depends on inputs and parameters.
+    pub fn set_values<'v>(
+        &mut self,
+        func: &str,
+        vrs: &[u32],
+        values: impl IntoIterator<Item = SetValue<'v>>,
+    ) -> fmi2Status {
+        for (vr, value) in vrs.iter().zip(values) {
+            if let Err(m) = self.set_one(*vr, value) {
+                return self.fail(func, fmi2Error, &m);
+            }
+        }
+        if self.core.state != State::Instantiated && !vrs.is_empty() {
+            self.core.model.after_set();
+        }
+        fmi2OK
+    }
+}

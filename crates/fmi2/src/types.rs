@@ -1,0 +1,86 @@
+//! The C types of `fmi2TypesPlatform.h` and `fmi2FunctionTypes.h`, with the standard's names,
+//! so exported signatures read like the standard and cbindgen can emit the official typedef
+//! names without redefining them.
+#![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
+
+use std::ffi::{c_char, c_int, c_uint, c_void};
+
+pub type fmi2Component = *mut c_void;
+pub type fmi2ComponentEnvironment = *mut c_void;
+pub type fmi2FMUstate = *mut c_void;
+pub type fmi2ValueReference = c_uint;
+pub type fmi2Real = f64;
+pub type fmi2Integer = c_int;
+pub type fmi2Boolean = c_int;
+pub type fmi2Char = c_char;
+pub type fmi2String = *const fmi2Char;
+pub type fmi2Byte = c_char;
+
+pub const fmi2True: fmi2Boolean = 1;
+pub const fmi2False: fmi2Boolean = 0;
+
+/// Status, ordered by severity so `max` escalates (OK < Warning < Discard < Error < Fatal).
+#[repr(C)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
+pub enum fmi2Status {
+    fmi2OK = 0,
+    fmi2Warning = 1,
+    fmi2Discard = 2,
+    fmi2Error = 3,
+    fmi2Fatal = 4,
+    fmi2Pending = 5,
+}
+
+/// `fmi2Type` as it arrives from C. A newtype over the C int, not a Rust enum: an importer
+/// may pass any int, and an out-of-range Rust enum value would be undefined behaviour.
+#[repr(transparent)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct fmi2Type(pub c_int);
+
+impl fmi2Type {
+    pub const fmi2ModelExchange: fmi2Type = fmi2Type(0);
+    pub const fmi2CoSimulation: fmi2Type = fmi2Type(1);
+}
+
+/// `fmi2StatusKind`, a newtype for the same reason as [`fmi2Type`].
+#[repr(transparent)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct fmi2StatusKind(pub c_int);
+
+impl fmi2StatusKind {
+    pub const fmi2DoStepStatus: fmi2StatusKind = fmi2StatusKind(0);
+    pub const fmi2PendingStatus: fmi2StatusKind = fmi2StatusKind(1);
+    pub const fmi2LastSuccessfulTime: fmi2StatusKind = fmi2StatusKind(2);
+    pub const fmi2Terminated: fmi2StatusKind = fmi2StatusKind(3);
+}
+
+/// The importer's logger; variadic: the message is a printf format, so the glue always
+/// passes "%s" and the text as its argument.
+pub type fmi2CallbackLogger = Option<
+    unsafe extern "C" fn(
+        componentEnvironment: fmi2ComponentEnvironment,
+        instanceName: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    ),
+>;
+pub type fmi2CallbackAllocateMemory =
+    Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>;
+pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(obj: *mut c_void)>;
+pub type fmi2StepFinished = Option<
+    unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status),
+>;
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct fmi2CallbackFunctions {
+    pub logger: fmi2CallbackLogger,
+    pub allocateMemory: fmi2CallbackAllocateMemory,
+    pub freeMemory: fmi2CallbackFreeMemory,
+    pub stepFinished: fmi2StepFinished,
+    pub componentEnvironment: fmi2ComponentEnvironment,
+}
