@@ -46,7 +46,7 @@ fn curve_per_rho(rho: f64, c: f64, e: f64) -> f64 {
 /// Simple Magic Formula tyre. Field names are MF 5.2 `.tir` keywords so property files map
 /// one to one; defaults are a generic passenger-car tyre (205/55 R16 class, assumed values,
 /// chosen for `F_z0` = 4 kN: cornering stiffness 59 kN/rad, slip stiffness 80 kN,
-/// mu_y = 1.0, mu_x = 1.1, peak slip angle about 8 deg, peak slip ratio about 0.12).
+/// mu_y = 1.0, mu_x = 1.1, peak at about 9 deg slip angle and 0.145 slip ratio).
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MagicFormula {
