@@ -1,6 +1,6 @@
 //! Prints pure-slip force curves of every law as CSV on stdout, for `tools/plot_tyres.py`.
-//! Columns: law, surface, fz (N), sweep (`alpha` or `kappa`), kappa (-), alpha (deg),
-//! fx (N), fy (N), mz (N m), mu_peak (-).
+//! Columns: law, surface, fz (N), sweep (`alpha`, `kappa`, or `combined`: kappa swept at a
+//! fixed alpha), kappa (-), alpha (deg), fx (N), fy (N), mz (N m), mu_peak (-).
 
 use tyre::{Burckhardt, ForceLaw, Linear, MagicFormula, Surface, TyreInput};
 
@@ -15,6 +15,24 @@ fn sweep(law: &dyn ForceLaw, name: &str, surface: Surface) {
         for i in 0..=400 {
             let kappa = -1.0 + 0.005 * i as f64;
             row(law, name, surface, fz, "kappa", kappa, 0.0);
+        }
+    }
+}
+
+/// Braking and driving at fixed slip angles, nominal load: the combined-slip method.
+fn combined(law: &dyn ForceLaw, name: &str) {
+    for alpha_deg in [2.0, 4.0, 8.0] {
+        for i in 0..=400 {
+            let kappa = -1.0 + 0.005 * i as f64;
+            row(
+                law,
+                name,
+                Surface::DryAsphalt,
+                4000.0,
+                "combined",
+                kappa,
+                alpha_deg,
+            );
         }
     }
 }
@@ -50,6 +68,7 @@ fn main() {
         "magic_formula",
         Surface::DryAsphalt,
     );
+    combined(&MagicFormula::default(), "magic_formula");
     for surface in [Surface::DryAsphalt, Surface::WetGravel, Surface::Ice] {
         sweep(&Burckhardt::default(), "burckhardt", surface);
     }
