@@ -164,3 +164,15 @@ impl<M> Variable<M> {
             )
     }
 }
+
+impl Unit {
+    /// A coherent SI unit (factor 1) without display units.
+    pub const fn si(name: &'static str, base: [i32; 8]) -> Unit {
+        Unit {
+            name,
+            base,
+            factor: 1.0,
+            display: &[],
+        }
+    }
+}

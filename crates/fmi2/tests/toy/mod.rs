@@ -327,64 +327,22 @@ pub static VARIABLES: [Variable<Toy>; 16] = [
 
 // "rad/s" exercises the rad exponent.
 pub static UNITS: [Unit; 9] = [
+    Unit::si("s", [0, 0, 1, 0, 0, 0, 0, 0]),
+    Unit::si("kg", [1, 0, 0, 0, 0, 0, 0, 0]),
+    Unit::si("N/m", [1, 0, -2, 0, 0, 0, 0, 0]),
+    Unit::si("N.s/m", [1, 0, -1, 0, 0, 0, 0, 0]),
+    Unit::si("N", [1, 1, -2, 0, 0, 0, 0, 0]),
     Unit {
-        name: "s",
-        base: [0, 0, 1, 0, 0, 0, 0, 0],
-        factor: 1.0,
-        display: &[],
-    },
-    Unit {
-        name: "kg",
-        base: [1, 0, 0, 0, 0, 0, 0, 0],
-        factor: 1.0,
-        display: &[],
-    },
-    Unit {
-        name: "N/m",
-        base: [1, 0, -2, 0, 0, 0, 0, 0],
-        factor: 1.0,
-        display: &[],
-    },
-    Unit {
-        name: "N.s/m",
-        base: [1, 0, -1, 0, 0, 0, 0, 0],
-        factor: 1.0,
-        display: &[],
-    },
-    Unit {
-        name: "N",
-        base: [1, 1, -2, 0, 0, 0, 0, 0],
-        factor: 1.0,
-        display: &[],
-    },
-    Unit {
-        name: "m",
-        base: [0, 1, 0, 0, 0, 0, 0, 0],
-        factor: 1.0,
         display: &[DisplayUnit {
             name: "mm",
             factor: 1000.0,
             offset: 0.0,
         }],
+        ..Unit::si("m", [0, 1, 0, 0, 0, 0, 0, 0])
     },
-    Unit {
-        name: "m/s",
-        base: [0, 1, -1, 0, 0, 0, 0, 0],
-        factor: 1.0,
-        display: &[],
-    },
-    Unit {
-        name: "m/s2",
-        base: [0, 1, -2, 0, 0, 0, 0, 0],
-        factor: 1.0,
-        display: &[],
-    },
-    Unit {
-        name: "rad/s",
-        base: [0, 0, -1, 0, 0, 0, 0, 1],
-        factor: 1.0,
-        display: &[],
-    },
+    Unit::si("m/s", [0, 1, -1, 0, 0, 0, 0, 0]),
+    Unit::si("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
+    Unit::si("rad/s", [0, 0, -1, 0, 0, 0, 0, 1]),
 ];
 
 pub static ENUMS: [&EnumType; 1] = [&METHOD];
