@@ -10,6 +10,16 @@
 //!
 //! The transient (lagged) slips are states of the vehicle model; the laws here turn them
 //! into forces and give their rates ([`Relaxation`]).
+//!
+//! Per wheel and right-hand-side evaluation the vehicle model does, with `p: TyreParams`:
+//! 1. `(fz, gap) = p.vertical.load(deflection, deflection_rate)`;
+//! 2. `(kappa, alpha) = p.slips(k, a, vx, vy, omega * r_e)` (low-speed damping included);
+//! 3. `f = p.forces(&TyreInput { fz, kappa, alpha, gamma, vx, mu_scale, surface })`,
+//!    utilisation `f.eta(fz)`;
+//! 4. state rates `(dk, da) = p.slip_rates(k, a, vx, vy, omega * r_e)`;
+//! 5. wheel spin: subtract `f.fx * r_e` and `p.rolling.moment(fz, omega, r_e)`.
+//!
+//! docs/tyre.md has the equations, seed citations and `.tir` mapping.
 
 use serde::{Deserialize, Serialize};
 
@@ -27,17 +37,22 @@ pub use trail::brush_trail_fraction;
 pub use transient::{LowSpeed, Relaxation};
 pub use vertical::{RollingResistance, VerticalTyre};
 
-/// Road surface for laws that use one (Burckhardt). Truck paper Table 1.
+/// Road surface for laws that use one (Burckhardt). Truck paper Table 1; a new surface is a
+/// new variant here and a coefficient set in [`Burckhardt`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 pub enum Surface {
+    /// Dry asphalt, mu_peak 1.171.
     #[default]
     DryAsphalt,
+    /// Wet gravel, mu_peak 0.380.
     WetGravel,
+    /// Ice, mu up to 0.05.
     Ice,
 }
 
-/// What a force law needs at one wheel and one instant.
-#[derive(Clone, Copy, Debug, Default)]
+/// What a force law needs at one wheel and one instant. `Default` is an unloaded, free-rolling
+/// tyre at rest on nominal dry asphalt (`mu_scale` 1).
+#[derive(Clone, Copy, Debug)]
 pub struct TyreInput {
     /// Vertical load, N (>= 0; 0 when the wheel is lifted).
     pub fz: f64,
@@ -47,12 +62,28 @@ pub struct TyreInput {
     pub alpha: f64,
     /// Inclination (camber) angle to the road normal, rad, positive top of wheel towards +y.
     pub gamma: f64,
-    /// Longitudinal speed of the wheel centre in wheel axes, m/s.
+    /// Longitudinal speed of the wheel centre in wheel axes, m/s. The present laws do not use
+    /// it: the low-speed treatment acts on the slips ([`LowSpeed`]); kept for speed-dependent
+    /// friction.
     pub vx: f64,
-    /// Friction scale from the road (1 = nominal).
+    /// Friction scale from the road (1 = nominal; negative is taken as 0).
     pub mu_scale: f64,
     /// Road surface under this wheel.
     pub surface: Surface,
+}
+
+impl Default for TyreInput {
+    fn default() -> Self {
+        Self {
+            fz: 0.0,
+            kappa: 0.0,
+            alpha: 0.0,
+            gamma: 0.0,
+            vx: 0.0,
+            mu_scale: 1.0,
+            surface: Surface::DryAsphalt,
+        }
+    }
 }
 
 /// What a force law returns.
@@ -67,6 +98,19 @@ pub struct TyreForces {
     /// Peak friction coefficient available at this load and surface, so that the friction
     /// utilisation is `eta = hypot(fx, fy) / (mu_peak fz)` (truck eq 2.17).
     pub mu_peak: f64,
+}
+
+impl TyreForces {
+    /// Friction utilisation `eta = hypot(F_x, F_y) / (mu_peak F_z)` (truck eq 2.17); 0 when no
+    /// friction is available (unloaded wheel or `mu_peak` 0), so it is always finite.
+    pub fn eta(&self, fz: f64) -> f64 {
+        let available = self.mu_peak * fz;
+        if available > 0.0 {
+            self.fx.hypot(self.fy) / available
+        } else {
+            0.0
+        }
+    }
 }
 
 /// A tyre force law: pure function of the input.

@@ -63,7 +63,7 @@ fn eta_is_one_at_the_peak_on_every_surface_with_a_peak() {
         let (s, _) = c.peak();
         // Braking at the peak slip (s_x = kappa for kappa <= 0) ...
         let f = pure_longitudinal(surface, -s);
-        let eta = f.fx.hypot(f.fy) / (f.mu_peak * 4000.0);
+        let eta = f.eta(4000.0);
         assert!((eta - 1.0).abs() < 1e-12, "{surface:?}: eta = {eta}");
         // ... and combined slip with the resultant at the peak, in any direction.
         let input = TyreInput {
@@ -75,7 +75,7 @@ fn eta_is_one_at_the_peak_on_every_surface_with_a_peak() {
             ..Default::default()
         };
         let f = Burckhardt::default().forces(&input);
-        let eta = f.fx.hypot(f.fy) / (f.mu_peak * 4000.0);
+        let eta = f.eta(4000.0);
         assert!(
             (eta - 1.0).abs() < 1e-12,
             "{surface:?} combined: eta = {eta}"

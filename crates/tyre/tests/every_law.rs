@@ -45,6 +45,7 @@ fn unloaded_tyre_gives_zero_force_at_any_slip() {
                         (0.0, 0.0, 0.0),
                         "{law:?} {surface:?} fz {fz}"
                     );
+                    assert_eq!(f.eta(fz), 0.0);
                 }
             }
         }
