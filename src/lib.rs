@@ -1,2 +1,32 @@
 //! Chassis.fmu: the vehicle model of the `vehicle` crate behind the generic FMI 2.0
 //! Co-Simulation layer of the `fmi2` crate.
+//!
+//! - `model`: maps FMI calls onto the vehicle (no physics, no C types).
+//! - `variables`: the variable table, the only place an FMI variable is declared.
+//! - `units`: unit definitions used by the table.
+//! - `fmi2_exports`: the exported C API, one line per function into the generic layer.
+
+// mod fmi2_exports; (added when the exports land)
+mod model;
+mod units;
+mod variables;
+
+pub use model::Chassis;
+
+pub const DESCRIPTION: &str =
+    "Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units";
+
+/// The generated `modelDescription.xml` (GUID included).
+pub fn model_description_xml() -> String {
+    fmi2::description::model_description::<Chassis>()
+}
+
+/// The generated variable and parameter reference (Markdown).
+pub fn variable_reference_markdown() -> String {
+    fmi2::description::reference_markdown::<Chassis>()
+}
+
+/// Number of rows in the variable table.
+pub fn variable_count() -> usize {
+    <Chassis as fmi2::model::Model>::variables().len()
+}

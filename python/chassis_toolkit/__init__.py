@@ -1,0 +1,8 @@
+"""Python toolkit over Chassis.fmu.
+
+Talks to the FMU only through fmpy and resolves every variable by name from the model
+description (no value reference is written here)."""
+from .fmu import ChassisFMU, default_fmu_path, ToolkitError
+from .simulate import simulate, Summary
+
+__all__ = ["ChassisFMU", "default_fmu_path", "ToolkitError", "simulate", "Summary"]

@@ -1,0 +1,125 @@
+//! `Chassis`: the vehicle of the `vehicle` crate as an `fmi2::model::Model`.
+//! This file maps FMI calls onto the vehicle; it holds no physics and no C types.
+
+use crate::{units, variables};
+use fmi2::model::{DefaultExperiment, InstantiateContext, Log, LogLevel, Model, StepError};
+use fmi2::variable::{EnumType, Unit, Variable};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use vehicle::{SimError, Vehicle};
+
+/// The FMU's model: the vehicle plus what the FMU adds around it.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct Chassis {
+    pub vehicle: Vehicle,
+    /// Folder of the FMU's `resources/`, when the importer gave one.
+    pub resource_dir: Option<PathBuf>,
+    /// Start time from fmi2SetupExperiment.
+    pub start_time: f64,
+    /// Solver tolerance requested by the importer (fmi2SetupExperiment), if any.
+    pub tolerance: Option<f64>,
+    /// Test-only: a setter that panics, to prove no panic crosses the C boundary.
+    #[cfg(feature = "panic-test")]
+    pub panic_trigger: f64,
+}
+
+impl Model for Chassis {
+    const MODEL_NAME: &'static str = "Chassis";
+    const MODEL_IDENTIFIER: &'static str = "Chassis";
+    const DESCRIPTION: &'static str = crate::DESCRIPTION;
+    const VERSION: &'static str = env!("CARGO_PKG_VERSION");
+    const AUTHOR: &'static str = "Chassis.fmu developers";
+
+    fn variables() -> &'static [Variable<Self>] {
+        variables::variables()
+    }
+
+    fn units() -> &'static [Unit] {
+        units::UNITS
+    }
+
+    fn enum_types() -> &'static [&'static EnumType] {
+        variables::ENUM_TYPES
+    }
+
+    fn log_categories() -> &'static [(&'static str, &'static str)] {
+        &[(
+            "logModel",
+            "Vehicle model: initialisation, solver and validity messages",
+        )]
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 5.0,
+            tolerance: 1e-6,
+            step_size: 1e-2,
+        }
+    }
+
+    fn new(ctx: &InstantiateContext) -> Self {
+        Chassis {
+            vehicle: Vehicle::new(vehicle::Params::default()),
+            resource_dir: ctx.resource_dir.clone(),
+            start_time: 0.0,
+            tolerance: None,
+            #[cfg(feature = "panic-test")]
+            panic_trigger: 0.0,
+        }
+    }
+
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        _stop_time: Option<f64>,
+    ) {
+        self.start_time = start_time;
+        self.tolerance = tolerance;
+    }
+
+    fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
+        let problems = self.vehicle.validate();
+        if !problems.is_empty() {
+            for p in &problems {
+                log.log(LogLevel::Error, "logModel", p);
+            }
+            return Err(format!(
+                "{} invalid parameter(s): {}",
+                problems.len(),
+                problems.join("; ")
+            ));
+        }
+        self.vehicle.initialise(self.start_time)
+    }
+
+    fn after_set(&mut self) {
+        self.vehicle.refresh_outputs();
+    }
+
+    fn do_step(
+        &mut self,
+        current_time: f64,
+        step: f64,
+        _log: &mut dyn Log,
+    ) -> Result<(), StepError> {
+        match self.vehicle.advance_to(current_time + step) {
+            Ok(()) => Ok(()),
+            Err(e) => Err(discard(&e, self.vehicle.time())),
+        }
+    }
+
+    fn time(&self) -> f64 {
+        self.vehicle.time()
+    }
+}
+
+/// Every simulation error of the vehicle ends the run where the last good state was.
+fn discard(e: &SimError, last_time: f64) -> StepError {
+    StepError::Discard {
+        last_time,
+        reason: e.to_string(),
+        terminate: true,
+    }
+}

@@ -1,0 +1,193 @@
+"""FMI 2.0 Co-Simulation conformance through fmpy: validation, simulate_fmu in its
+common uses, FMU state restore, repeated instantiation and several instances at once."""
+import threading
+
+import numpy as np
+import pytest
+from fmpy import extract, instantiate_fmu, simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+STEER = "steer.steeringWheelAngle"
+OUTPUTS = ["body.ay", "body.yawRate", "body.roll", "body.speed"]
+# The default vehicle starts at rest; the dynamic tests drive at 72 km/h.
+MOVING = {"vehicle.initialSpeed": 20.0}
+
+
+def test_validate_fmu_reports_no_problems(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_model_description_basics(md, variables):
+    assert md.fmiVersion == "2.0"
+    assert md.coSimulation.modelIdentifier == "Chassis"
+    assert md.coSimulation.canHandleVariableCommunicationStepSize
+    assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
+    outputs = [v for v in md.modelVariables if v.causality == "output"]
+    # ModelStructure lists exactly the outputs, by their 1-based index.
+    assert [u.variable for u in md.outputs] == outputs
+    for name in OUTPUTS + [STEER]:
+        assert name in variables, name
+
+
+def test_simulate_with_defaults(fmu_path, md):
+    res = simulate_fmu(fmu_path)
+    de = md.defaultExperiment
+    assert res["time"][0] == pytest.approx(de.startTime)
+    assert res["time"][-1] == pytest.approx(de.stopTime)
+    for name in res.dtype.names:
+        assert np.all(np.isfinite(res[name])), name
+
+
+def test_simulate_without_validation(fmu_path):
+    res = simulate_fmu(fmu_path, validate=False, stop_time=1.0)
+    assert res["time"][-1] == pytest.approx(1.0)
+
+
+def test_start_value_changes_the_result(fmu_path):
+    slow = simulate_fmu(fmu_path, stop_time=1.0, start_values={"vehicle.initialSpeed": 10.0}, output=["body.speed"])
+    fast = simulate_fmu(fmu_path, stop_time=1.0, start_values={"vehicle.initialSpeed": 25.0}, output=["body.speed"])
+    assert slow["body.speed"][0] == pytest.approx(10.0, rel=1e-6)
+    assert fast["body.speed"][0] == pytest.approx(25.0, rel=1e-6)
+
+
+def test_input_signal_steers_the_vehicle(fmu_path):
+    # A steering-wheel ramp to 45 deg to the left: positive yaw rate and lateral acceleration (ISO 8855).
+    t = np.array([0.0, 0.5, 1.0, 3.0])
+    delta = np.radians([0.0, 0.0, 45.0, 45.0])
+    signal = np.array(list(zip(t, delta)), dtype=[("time", np.float64), (STEER, np.float64)])
+    res = simulate_fmu(fmu_path, stop_time=3.0, input=signal, start_values=MOVING, output=OUTPUTS + [STEER])
+    assert res[STEER][-1] == pytest.approx(np.radians(45.0))
+    assert res["body.yawRate"][-1] > 0.05
+    assert res["body.ay"][-1] > 1.0
+    straight = simulate_fmu(fmu_path, stop_time=3.0, start_values=MOVING, output=OUTPUTS)
+    assert abs(straight["body.yawRate"][-1]) < 1e-9
+
+
+@pytest.mark.parametrize("interval", [1e-3, 1e-2])
+def test_output_intervals(fmu_path, interval):
+    res = simulate_fmu(fmu_path, stop_time=0.5, output_interval=interval, output=OUTPUTS)
+    assert len(res) == pytest.approx(0.5 / interval + 1, abs=1)
+    assert np.all(np.diff(res["time"]) == pytest.approx(interval))
+
+
+def test_communication_step_does_not_change_the_result(fmu_path):
+    t = np.array([0.0, 0.2, 0.7, 2.0])
+    delta = np.radians([0.0, 0.0, 60.0, 60.0])
+    signal = np.array(list(zip(t, delta)), dtype=[("time", np.float64), (STEER, np.float64)])
+    fine = simulate_fmu(fmu_path, stop_time=2.0, input=signal, start_values=MOVING, output_interval=1e-3, output=OUTPUTS)
+    coarse = simulate_fmu(fmu_path, stop_time=2.0, input=signal, start_values=MOVING, output_interval=1e-2, output=OUTPUTS)
+    # fmpy interpolates the input linearly at communication points, so compare where the
+    # input is constant: the end.
+    for name in OUTPUTS:
+        assert coarse[name][-1] == pytest.approx(fine[name][-1], rel=1e-3, abs=1e-6), name
+
+
+def test_fmu_state_restore_continues_identically(fmu_path, md):
+    """simulate_fmu's fmu_state: a run restored at 1 s from a serialised state (in a new
+    instance) continues bitwise identically to the uninterrupted run."""
+    # Turning at 72 km/h with 30 deg at the steering wheel: a state with everything moving.
+    TURNING = {**MOVING, STEER: 0.52}
+    full = simulate_fmu(fmu_path, stop_time=2.0, start_values=TURNING, output_interval=1e-2, output=OUTPUTS)
+    d = extract(fmu_path)
+    fmu = instantiate_fmu(d, md)
+    simulate_fmu(d, fmu_instance=fmu, stop_time=1.0, start_values=TURNING, output_interval=1e-2, output=OUTPUTS, terminate=False)
+    blob = fmu.serializeFMUState(fmu.getFMUState())
+    fmu.terminate()
+    fmu.freeInstance()
+    fresh = instantiate_fmu(d, md)
+    second = simulate_fmu(d, fmu_instance=fresh, fmu_state=blob, start_time=1.0, stop_time=2.0,
+                          output_interval=1e-2, output=OUTPUTS)
+    fresh.freeInstance()
+    assert second["time"][0] == pytest.approx(1.0)
+    for name in OUTPUTS:
+        assert second[name][-1] == full[name][-1], name
+        assert np.array_equal(second[name], full[name][100:]), name
+
+
+def _run_slave(md_dir, guid, vr, name, steps=200, h=1e-2, steer=0.3):
+    s = FMU2Slave(guid=guid, unzipDirectory=md_dir, modelIdentifier="Chassis", instanceName=name)
+    s.instantiate()
+    s.setReal([vr["vehicle.initialSpeed"]], [MOVING["vehicle.initialSpeed"]])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.setReal([vr[STEER]], [steer])
+    out = []
+    for k in range(steps):
+        s.doStep(k * h, h)
+        out.append(s.getReal([vr[n] for n in OUTPUTS]))
+    s.terminate()
+    s.freeInstance()
+    return np.array(out)
+
+
+@pytest.fixture(scope="module")
+def unzipped(fmu_path):
+    from fmpy import read_model_description
+
+    d = extract(fmu_path)
+    md = read_model_description(d)
+    return d, md.guid, {v.name: v.valueReference for v in md.modelVariables}
+
+
+def test_two_hundred_instantiate_simulate_free_cycles(unzipped):
+    d = unzipped[0]
+    ref = simulate_fmu(d, stop_time=0.2, output=OUTPUTS)
+    for _ in range(200):
+        res = simulate_fmu(d, stop_time=0.2, output=OUTPUTS, validate=False)
+        for name in OUTPUTS:
+            assert np.array_equal(res[name], ref[name])
+
+
+def test_two_interleaved_instances_match_one_alone(unzipped):
+    d, guid, vr = unzipped
+    alone = _run_slave(d, guid, vr, "alone", steps=100)
+    s1 = FMU2Slave(guid=guid, unzipDirectory=d, modelIdentifier="Chassis", instanceName="one")
+    s2 = FMU2Slave(guid=guid, unzipDirectory=d, modelIdentifier="Chassis", instanceName="two")
+    for s in (s1, s2):
+        s.instantiate()
+        s.setReal([vr["vehicle.initialSpeed"]], [MOVING["vehicle.initialSpeed"]])
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        s.setReal([vr[STEER]], [0.3])
+    out1, out2 = [], []
+    h = 1e-2
+    for k in range(100):
+        s1.doStep(k * h, h)
+        s2.doStep(k * h, h)
+        out1.append(s1.getReal([vr[n] for n in OUTPUTS]))
+        out2.append(s2.getReal([vr[n] for n in OUTPUTS]))
+    for s in (s1, s2):
+        s.terminate()
+        s.freeInstance()
+    assert np.array_equal(np.array(out1), alone)
+    assert np.array_equal(np.array(out2), alone)
+
+
+def test_four_instances_on_threads_match_one_alone(unzipped):
+    d, guid, vr = unzipped
+    alone = _run_slave(d, guid, vr, "alone", steps=100, steer=-0.2)
+    results = [None] * 4
+
+    def work(i):
+        results[i] = _run_slave(d, guid, vr, f"thread{i}", steps=100, steer=-0.2)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    for r in results:
+        assert np.array_equal(r, alone)
+
+
+def test_instantiate_fmu_reset_gives_start_values(fmu_path, md):
+    fmu = instantiate_fmu(extract(fmu_path), md)
+    res1 = simulate_fmu(fmu_path, fmu_instance=fmu, stop_time=0.5, output=OUTPUTS, terminate=False)
+    fmu.reset()
+    res2 = simulate_fmu(fmu_path, fmu_instance=fmu, stop_time=0.5, output=OUTPUTS)
+    fmu.freeInstance()
+    for name in OUTPUTS:
+        assert np.array_equal(res1[name], res2[name])
