@@ -1,1 +1,306 @@
-//! Full-vehicle model (see docs/model.md).
+//! Full-vehicle chassis model: sprung body (6 DOF Newton-Euler), independent or solid-axle
+//! suspensions, wheel spin, tyre transient slip, air springs; plain Rust, no FMI types,
+//! no unsafe. Equations, states, sign conventions and choices: docs/model.md.
+//!
+//! Usage: `Vehicle::new(params)`, set `inputs`, `initialise(t0)`, then `advance_to(t)`
+//! repeatedly and read `out`. Inputs are held constant over each `advance_to` call.
+
+#![forbid(unsafe_code)]
+// Per-corner arrays are indexed in parallel (state slots, parameters, outputs): index loops
+// read better than zipped iterators there. `!(x > 0.0)` is meant: it also rejects NaN.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod elements;
+pub mod io;
+pub mod model;
+pub mod params;
+pub mod solver;
+
+use serde::{Deserialize, Serialize};
+
+pub use io::{Inputs, Outputs};
+pub use model::{idx, Derived, N_STATES};
+pub use params::*;
+use solver::{DormandPrince, Integrator, Rk4, SolverError};
+
+/// Why `advance_to` stopped. The vehicle keeps the last good state and time.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimError {
+    /// `advance_to` before a successful `initialise`.
+    NotInitialised,
+    /// `t_end` lies before the current time.
+    TimeBackwards { time: f64, t_end: f64 },
+    /// A state became NaN or infinite in the step after `time`.
+    NonFinite { time: f64 },
+    /// |roll| would exceed `params.roll_limit` in the step after `time` (the model's
+    /// validity ends there; a rollover is reported this way).
+    RollLimit { time: f64, roll: f64, limit: f64 },
+    /// The adaptive solver could not meet its tolerance at `time`.
+    StepTooSmall { time: f64 },
+}
+
+impl std::fmt::Display for SimError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SimError::NotInitialised => write!(f, "vehicle not initialised"),
+            SimError::TimeBackwards { time, t_end } => {
+                write!(f, "t_end {t_end} s lies before the model time {time} s")
+            }
+            SimError::NonFinite { time } => {
+                write!(f, "non-finite state in the step after t = {time} s")
+            }
+            SimError::RollLimit { time, roll, limit } => {
+                write!(f, "roll {roll} rad beyond vehicle.rollLimit {limit} rad in the step after t = {time} s")
+            }
+            SimError::StepTooSmall { time } => write!(f, "adaptive step too small at t = {time} s"),
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+/// The selected integrator with its state.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub enum Solver {
+    Rk4(Rk4),
+    DormandPrince(DormandPrince),
+}
+
+impl Solver {
+    fn from_params(p: &SolverParams) -> Self {
+        match p.kind {
+            SolverKind::Rk4 => Solver::Rk4(Rk4::new(p.step)),
+            SolverKind::DormandPrince => {
+                Solver::DormandPrince(DormandPrince::new(p.rtol, p.atol, p.max_step))
+            }
+        }
+    }
+}
+
+enum Reject {
+    NonFinite,
+    Roll(f64),
+}
+
+/// The vehicle: parameters, inputs, outputs, state and solver.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Vehicle {
+    pub params: Params,
+    pub inputs: Inputs,
+    pub out: Outputs,
+    state: Vec<f64>,
+    time: f64,
+    derived: Derived,
+    initialised: bool,
+    solver: Solver,
+    #[serde(skip)]
+    eval: model::Eval,
+    #[serde(skip)]
+    dx: Vec<f64>,
+}
+
+impl Vehicle {
+    pub fn new(params: Params) -> Vehicle {
+        let solver = Solver::from_params(&params.solver);
+        Vehicle {
+            params,
+            inputs: Inputs::default(),
+            out: Outputs::default(),
+            state: vec![0.0; N_STATES],
+            time: 0.0,
+            derived: Derived::default(),
+            initialised: false,
+            solver,
+            eval: model::Eval::default(),
+            dx: vec![0.0; N_STATES],
+        }
+    }
+
+    /// One message per bad parameter, naming its FMI name, value and rule.
+    pub fn validate(&self) -> Vec<String> {
+        self.params.validate()
+    }
+
+    /// Validates, solves the static equilibrium at `params.initial_speed` (spring preloads
+    /// and ride height such that a vehicle at rest stays at rest; wheel speeds matching the
+    /// speed), sets the time to `t0` and refreshes the outputs.
+    pub fn initialise(&mut self, t0: f64) -> Result<(), String> {
+        let msgs = self.validate();
+        if !msgs.is_empty() {
+            return Err(msgs.join("; "));
+        }
+        if !t0.is_finite() {
+            return Err(format!("start time {t0} must be finite"));
+        }
+        let mut x = vec![0.0; N_STATES];
+        self.derived = model::initialise(&self.params, &mut x)?;
+        self.state = x;
+        self.time = t0;
+        self.solver = Solver::from_params(&self.params.solver);
+        self.initialised = true;
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    /// Integrates to `t_end` with the selected solver (inputs held), then refreshes the
+    /// outputs. On error the last good state and its time are kept (and output).
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
+        if !self.initialised {
+            return Err(SimError::NotInitialised);
+        }
+        if !(t_end >= self.time) {
+            return Err(SimError::TimeBackwards {
+                time: self.time,
+                t_end,
+            });
+        }
+        let limit = self.params.roll_limit;
+        let check = |_t: f64, x: &[f64]| -> Result<(), Reject> {
+            if !x.iter().all(|v| v.is_finite()) {
+                return Err(Reject::NonFinite);
+            }
+            let roll = x[idx::ROLL];
+            if roll.abs() > limit {
+                return Err(Reject::Roll(roll));
+            }
+            Ok(())
+        };
+        let mut sys = model::Rhs {
+            p: &self.params,
+            d: &self.derived,
+            inp: &self.inputs,
+            e: &mut self.eval,
+        };
+        let res = match &mut self.solver {
+            Solver::Rk4(s) => s.integrate(&mut sys, &mut self.time, &mut self.state, t_end, check),
+            Solver::DormandPrince(s) => {
+                s.integrate(&mut sys, &mut self.time, &mut self.state, t_end, check)
+            }
+        };
+        self.refresh_outputs();
+        match res {
+            Ok(()) => Ok(()),
+            Err(SolverError::Rejected {
+                error: Reject::NonFinite,
+                time,
+            }) => Err(SimError::NonFinite { time }),
+            Err(SolverError::Rejected {
+                error: Reject::Roll(roll),
+                time,
+            }) => Err(SimError::RollLimit { time, roll, limit }),
+            Err(SolverError::StepTooSmall { time }) => Err(SimError::StepTooSmall { time }),
+        }
+    }
+
+    /// Model time, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The state vector (layout in [`idx`]).
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// Replaces the state (e.g. for linearisation); the length must be [`N_STATES`].
+    pub fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
+        if x.len() != N_STATES {
+            return Err(format!("state length {} != {N_STATES}", x.len()));
+        }
+        self.state.copy_from_slice(x);
+        Ok(())
+    }
+
+    /// Quantities derived at initialisation (sprung mass, static loads, ...).
+    pub fn derived(&self) -> &Derived {
+        &self.derived
+    }
+
+    /// Evaluates the right-hand side `dx = f(x)` with the current inputs.
+    pub fn rhs(&self, x: &[f64], dx: &mut [f64]) {
+        let mut e = model::Eval::default();
+        model::eval(&self.params, &self.derived, &self.inputs, x, dx, &mut e);
+    }
+
+    /// Recomputes the outputs from the current state and inputs.
+    pub fn refresh_outputs(&mut self) {
+        if self.dx.len() != N_STATES {
+            self.dx = vec![0.0; N_STATES];
+        }
+        model::eval(
+            &self.params,
+            &self.derived,
+            &self.inputs,
+            &self.state,
+            &mut self.dx,
+            &mut self.eval,
+        );
+        let x = &self.state;
+        let e = &self.eval;
+        let o = &mut self.out;
+        o.time = self.time;
+        o.u = x[idx::U];
+        o.v = x[idx::V];
+        o.w = x[idx::W];
+        o.roll_rate = x[idx::P];
+        o.pitch_rate = x[idx::Q];
+        o.yaw_rate = x[idx::R];
+        // Truck eq 2.15 (and its longitudinal counterpart), body axes.
+        o.ax = e.udot - o.v * o.yaw_rate;
+        o.ay = e.vdot + o.u * o.yaw_rate;
+        // Body slip angle, undefined at standstill (reported 0 there).
+        o.beta = if o.u.hypot(o.v) > 1e-3 {
+            o.v.atan2(o.u)
+        } else {
+            0.0
+        };
+        o.roll = x[idx::ROLL];
+        o.pitch = x[idx::PITCH];
+        o.heading = x[idx::YAW];
+        o.heave = x[idx::Z] - self.derived.z_static;
+        o.x = x[idx::X];
+        o.y = x[idx::Y];
+        o.z = x[idx::Z];
+        o.speed = self.dx[idx::X].hypot(self.dx[idx::Y]);
+        o.steer_angle = e.delta;
+        let kingpin = e.kingpin[0] + e.kingpin[1];
+        o.rack_force = -kingpin / self.params.steer.arm_length;
+        o.steering_wheel_torque =
+            o.rack_force * self.params.steer.arm_length / self.params.steer.ratio;
+        let mut eta_max: f64 = 0.0;
+        for i in 0..4 {
+            o.fx[i] = e.fx[i];
+            o.fy[i] = e.fy[i];
+            o.fz[i] = e.fz[i];
+            o.mz[i] = e.mz[i];
+            o.slip_ratio[i] = x[idx::KAPPA + i];
+            o.slip_angle[i] = x[idx::ALPHA + i].atan();
+            o.omega[i] = x[idx::OMEGA + i];
+            o.contact_gap[i] = e.gap[i];
+            o.lift_off[i] = e.fz[i] <= 0.0;
+            let cap = e.mu_peak[i] * e.fz[i];
+            o.eta[i] = if cap > 0.0 {
+                e.fx[i].hypot(e.fy[i]) / cap
+            } else {
+                0.0
+            };
+            eta_max = eta_max.max(o.eta[i]);
+            o.susp_travel[i] = e.travel[i];
+            o.spring_force[i] = e.spring[i];
+            o.damper_force[i] = e.damper[i];
+            let s = &self.params.susp[i / 2].spring;
+            o.air_pressure[i] = if s.kind == SpringKind::Air {
+                // Bag pressure equivalent to the spring force, truck eq 2.7.
+                s.air.atmospheric_pressure + e.spring[i] / s.air.area
+            } else {
+                0.0
+            };
+        }
+        o.eta_max = eta_max;
+        for k in 0..2 {
+            let (l, r) = (e.fz[2 * k], e.fz[2 * k + 1]);
+            o.ltr[k] = if l + r > 0.0 { (l - r) / (l + r) } else { 0.0 };
+            o.axle_slip_angle[k] = 0.5 * (o.slip_angle[2 * k] + o.slip_angle[2 * k + 1]);
+        }
+    }
+}

@@ -1,0 +1,42 @@
+//! One RHS evaluation and one 1 ms RK4 step of the full default vehicle in a steady turn.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use vehicle::{Params, Vehicle, N_STATES};
+
+fn cornering_vehicle() -> Vehicle {
+    let p = Params {
+        initial_speed: 20.0,
+        ..Default::default()
+    };
+    let mut v = Vehicle::new(p);
+    v.inputs.steering_wheel_angle = 0.5;
+    if let Err(e) = v.initialise(0.0) {
+        panic!("initialise: {e}");
+    }
+    if let Err(e) = v.advance_to(1.0) {
+        panic!("advance: {e}");
+    }
+    v
+}
+
+fn rhs_full_vehicle(c: &mut Criterion) {
+    let v = cornering_vehicle();
+    let x = v.state().to_vec();
+    let mut dx = vec![0.0; N_STATES];
+    c.bench_function("rhs_full_vehicle", |b| {
+        b.iter(|| v.rhs(black_box(&x), black_box(&mut dx)))
+    });
+}
+
+fn step_1ms_rk4(c: &mut Criterion) {
+    let mut v = cornering_vehicle();
+    c.bench_function("step_1ms_rk4", |b| {
+        b.iter(|| {
+            let t = v.time() + 0.001;
+            let _ = black_box(v.advance_to(t));
+        })
+    });
+}
+
+criterion_group!(benches, rhs_full_vehicle, step_1ms_rk4);
+criterion_main!(benches);

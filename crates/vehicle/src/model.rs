@@ -1,0 +1,738 @@
+//! Equations of motion: state layout, quantities derived from the parameters at
+//! initialisation, and the right-hand side. See docs/model.md for the derivation.
+//!
+//! Frames (ISO 8855): world (X, Y, Z up); yaw frame = world turned by the heading `psi`;
+//! body frame = yaw frame turned by pitch `theta` then roll `phi` (Euler z-y-x), so
+//! `v_yaw = A v_body` with `A = Ry(theta) Rx(phi)`.
+
+use serde::{Deserialize, Serialize};
+use tyre::{ForceLaw, TyreInput};
+
+use crate::elements::{air_pipe_accel, damper_force, spring_force, stop_force};
+use crate::io::Inputs;
+use crate::params::{Params, SpringKind, SuspensionKind};
+
+/// Number of states.
+pub const N_STATES: usize = 40;
+
+/// Indices into the state vector.
+pub mod idx {
+    /// Global position of the sprung-mass CG, m.
+    pub const X: usize = 0;
+    pub const Y: usize = 1;
+    pub const Z: usize = 2;
+    /// Euler angles roll, pitch, yaw (z-y-x), rad.
+    pub const ROLL: usize = 3;
+    pub const PITCH: usize = 4;
+    pub const YAW: usize = 5;
+    /// Body-axis velocities u, v, w (m/s) and rates p, q, r (rad/s) of the sprung body.
+    pub const U: usize = 6;
+    pub const V: usize = 7;
+    pub const W: usize = 8;
+    pub const P: usize = 9;
+    pub const Q: usize = 10;
+    pub const R: usize = 11;
+    /// Unsprung positions per corner slot: independent = wheel-centre height (m); solid
+    /// axle = axle-centre height in the left slot, axle roll angle (rad) in the right slot.
+    pub const ZU: usize = 12;
+    /// Their rates.
+    pub const WU: usize = 16;
+    /// Wheel spin speeds, rad/s.
+    pub const OMEGA: usize = 20;
+    /// Lagged slip ratio per wheel.
+    pub const KAPPA: usize = 24;
+    /// Lagged tangent of the slip angle per wheel.
+    pub const ALPHA: usize = 28;
+    /// Air-spring pipe air displacement (m) and rate (m/s) per corner (truck eq 2.6).
+    pub const AIR_W: usize = 32;
+    pub const AIR_V: usize = 36;
+}
+
+/// Smallest spin speed scale of the rolling-resistance sign (tanh), rad/s.
+const RR_OMEGA: f64 = 0.5;
+
+/// Quantities fixed at initialisation.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Derived {
+    /// Sprung mass, kg.
+    pub m_s: f64,
+    /// Sprung CG height at design, m.
+    pub h_s: f64,
+    /// Sprung CG to front / rear axle, m.
+    pub a_s: f64,
+    pub b_s: f64,
+    /// Sprung CG ahead of the total CG, m.
+    pub x_s: f64,
+    /// Unsprung mass carried at each corner, kg.
+    pub m_u: [f64; 4],
+    /// Corner x relative to the sprung CG, m.
+    pub cx: [f64; 4],
+    /// Wheel (contact patch) y, m.
+    pub wy: [f64; 4],
+    /// Spring y (independent: the wheel; solid axle: the spring seat), m.
+    pub sy: [f64; 4],
+    /// Roll-centre height relative to the sprung CG, m (where lateral forces, spring forces
+    /// and the lateral inertia of the unsprung masses act on the body).
+    pub z_rc: [f64; 4],
+    /// Wheel-centre height relative to the sprung CG (longitudinal unsprung inertia), m.
+    pub z_wc: [f64; 4],
+    /// Jacking factor: body vertical force per unit yaw-frame lateral tyre force
+    /// (`-sign(y) tan(gamma)`, Hac eq 1, Fig 7), 0 for a solid axle.
+    pub jack: [f64; 4],
+    /// Spring force at zero deflection, N.
+    pub preload: [f64; 4],
+    /// Static spring deflection, m (0 except for table springs and unlevelled air springs).
+    pub x_static: [f64; 4],
+    /// World height of the body spring point at design, m.
+    pub zc_ref: [f64; 4],
+    /// World height of the wheel centre (independent) / axle centre (solid) at design, m.
+    pub zu_ref: [f64; 4],
+    /// Static tyre loads, N.
+    pub fz_static: [f64; 4],
+    /// Static sprung-CG height (for heave), m.
+    pub z_static: f64,
+    /// Inverse of the composite mass matrix, blocks (u, w, q) and (v, p, r).
+    pub minv_even: [[f64; 3]; 3],
+    pub minv_odd: [[f64; 3]; 3],
+}
+
+/// Per-evaluation results kept for the outputs.
+#[derive(Clone, Debug, Default)]
+pub struct Eval {
+    pub delta: [f64; 4],
+    pub fx: [f64; 4],
+    pub fy: [f64; 4],
+    pub fz: [f64; 4],
+    pub mz: [f64; 4],
+    pub mu_peak: [f64; 4],
+    pub gap: [f64; 4],
+    pub travel: [f64; 4],
+    pub spring: [f64; 4],
+    pub damper: [f64; 4],
+    pub kingpin: [f64; 4],
+    /// Body-axis accelerations du/dt, dv/dt, dw/dt.
+    pub udot: f64,
+    pub vdot: f64,
+}
+
+pub(crate) fn corner_axle(i: usize) -> usize {
+    i / 2
+}
+
+fn side(i: usize) -> f64 {
+    if i.is_multiple_of(2) {
+        1.0
+    } else {
+        -1.0
+    }
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn mat3_mul(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+    [
+        m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
+        m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
+        m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2],
+    ]
+}
+
+/// Body-to-yaw-frame rotation `A = Ry(theta) Rx(phi)` by its sines and cosines.
+#[derive(Clone, Copy)]
+struct Tilt {
+    sp: f64,
+    cp: f64,
+    st: f64,
+    ct: f64,
+}
+
+impl Tilt {
+    /// `A v`.
+    fn to_yaw(self, v: [f64; 3]) -> [f64; 3] {
+        let y = self.cp * v[1] - self.sp * v[2];
+        let z = self.sp * v[1] + self.cp * v[2];
+        [
+            self.ct * v[0] + self.st * z,
+            y,
+            -self.st * v[0] + self.ct * z,
+        ]
+    }
+    /// `A^T f`.
+    fn to_body(self, f: [f64; 3]) -> [f64; 3] {
+        let x = self.ct * f[0] - self.st * f[2];
+        let z = self.st * f[0] + self.ct * f[2];
+        [
+            x,
+            self.cp * f[1] + self.sp * z,
+            -self.sp * f[1] + self.cp * z,
+        ]
+    }
+    /// World height change of a body-fixed offset `p` (third row of `A`).
+    fn height(self, p: [f64; 3]) -> f64 {
+        -self.st * p[0] + self.ct * (self.sp * p[1] + self.cp * p[2])
+    }
+}
+
+/// Generalised force on the body: force and moment about the sprung CG, body axes.
+#[derive(Clone, Copy, Default)]
+struct Wrench {
+    f: [f64; 3],
+    m: [f64; 3],
+}
+
+impl Wrench {
+    /// Adds a yaw-frame force `f` acting at the body point `p`.
+    fn add(&mut self, tilt: &Tilt, p: [f64; 3], f: [f64; 3]) {
+        let fb = tilt.to_body(f);
+        let m = cross(p, fb);
+        for k in 0..3 {
+            self.f[k] += fb[k];
+            self.m[k] += m[k];
+        }
+    }
+    fn plus(&self, o: &Wrench) -> Wrench {
+        let mut r = *self;
+        for k in 0..3 {
+            r.f[k] += o.f[k];
+            r.m[k] += o.m[k];
+        }
+        r
+    }
+}
+
+/// Front road-wheel angles from the bicycle angle `d0` with Ackermann factor `f`
+/// (`cot d_out - cot d_in = f t / L`, truck eq 2.9 with the track over the wheelbase);
+/// written with atan2 so it is defined at any angle and exactly odd in `d0`.
+pub(crate) fn ackermann(d0: f64, f: f64, track: f64, wheelbase: f64) -> [f64; 2] {
+    let (s, c) = d0.sin_cos();
+    let e = f * 0.5 * track * s;
+    [
+        (wheelbase * s).atan2(wheelbase * c - e),
+        (wheelbase * s).atan2(wheelbase * c + e),
+    ]
+}
+
+/// The right-hand side with everything it reads.
+pub struct Rhs<'a> {
+    pub p: &'a Params,
+    pub d: &'a Derived,
+    pub inp: &'a Inputs,
+    pub e: &'a mut Eval,
+}
+
+impl crate::solver::OdeSystem for Rhs<'_> {
+    fn rhs(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) {
+        eval(self.p, self.d, self.inp, x, dx, self.e);
+    }
+}
+
+/// Evaluates `dx = f(x)` and records forces in `e`. No allocation.
+pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e: &mut Eval) {
+    use idx::*;
+    let g = p.vehicle.gravity;
+    let (sp, cp) = x[ROLL].sin_cos();
+    let (st, ct) = x[PITCH].sin_cos();
+    let (sy, cy) = x[YAW].sin_cos();
+    let tilt = Tilt { sp, cp, st, ct };
+    let vel = [x[U], x[V], x[W]];
+    let om = [x[P], x[Q], x[R]];
+    let h_s = d.h_s;
+
+    // --- Vertical: suspension deflections, spring/damper forces, tyre loads. ---
+    let mut zw = [0.0; 4]; // wheel-centre height
+    let mut zwd = [0.0; 4];
+    let mut zseat = [0.0; 4];
+    let mut zseatd = [0.0; 4];
+    for k in 0..2 {
+        let (l, r) = (2 * k, 2 * k + 1);
+        match p.susp[k].kind {
+            SuspensionKind::Independent => {
+                for i in [l, r] {
+                    zw[i] = x[ZU + i];
+                    zwd[i] = x[WU + i];
+                    zseat[i] = zw[i];
+                    zseatd[i] = zwd[i];
+                }
+            }
+            SuspensionKind::SolidAxle => {
+                let (za, zad) = (x[ZU + l], x[WU + l]);
+                let (sa, ca) = x[ZU + r].sin_cos();
+                let pad = x[WU + r];
+                let ht = 0.5 * p.susp[k].track;
+                let hs = 0.5 * p.susp[k].spring_track;
+                zw[l] = za + ht * sa;
+                zw[r] = za - ht * sa;
+                zwd[l] = zad + ht * ca * pad;
+                zwd[r] = zad - ht * ca * pad;
+                zseat[l] = za + hs * sa;
+                zseat[r] = za - hs * sa;
+                zseatd[l] = zad + hs * ca * pad;
+                zseatd[r] = zad - hs * ca * pad;
+            }
+        }
+    }
+    let mut xs = [0.0; 4];
+    let mut xsd = [0.0; 4];
+    let mut fsusp = [0.0; 4]; // spring + damper + active (on body, up)
+    for i in 0..4 {
+        let a = &p.susp[corner_axle(i)];
+        let pt = [d.cx[i], d.sy[i], d.z_rc[i]];
+        let zc = x[Z] + tilt.height(pt);
+        let vpt = cross(om, pt);
+        let zcd = tilt.height([vel[0] + vpt[0], vel[1] + vpt[1], vel[2] + vpt[2]]);
+        xs[i] = (zseat[i] - d.zu_ref[i]) - (zc - d.zc_ref[i]);
+        xsd[i] = zseatd[i] - zcd;
+        let spring = spring_force(&a.spring, d.preload[i], xs[i], x[AIR_W + i])
+            + stop_force(&a.spring, xs[i]);
+        let damp = damper_force(&a.damper, inp.damper_scale[i], xsd[i]);
+        e.spring[i] = spring;
+        e.damper[i] = damp;
+        e.travel[i] = xs[i];
+        fsusp[i] = spring + damp + inp.active_force[i];
+    }
+    // Anti-roll bars: a force pair resisting the relative roll (x_l - x_r)/t_a.
+    for k in 0..2 {
+        let (l, r) = (2 * k, 2 * k + 1);
+        let ta = d.sy[l] - d.sy[r];
+        let f = p.susp[k].anti_roll_bar * (xs[l] - xs[r]) / (ta * ta);
+        fsusp[l] += f;
+        fsusp[r] -= f;
+    }
+    let mut fz = [0.0; 4];
+    for i in 0..4 {
+        let k = corner_axle(i);
+        let defl = p.wheel[k].unloaded_radius - (zw[i] - inp.road_height[i]);
+        let rate = -(zwd[i] - inp.road_height_rate[i]);
+        let (f, gap) = p.tyre[k].vertical.load(defl, rate);
+        fz[i] = f;
+        e.gap[i] = gap;
+    }
+    e.fz = fz;
+
+    // --- Wheel kinematics (in the yaw frame) at the attachment points. ---
+    let mut vpx = [0.0; 4];
+    let mut vpy = [0.0; 4];
+    for i in 0..4 {
+        let pt = [d.cx[i], d.wy[i], d.z_rc[i]];
+        let w = cross(om, pt);
+        let vy = tilt.to_yaw([vel[0] + w[0], vel[1] + w[1], vel[2] + w[2]]);
+        vpx[i] = vy[0];
+        vpy[i] = vy[1];
+    }
+
+    // --- Steering (geometric), tyre forces, compliance steer (Hac eq 18). ---
+    let d0 = inp.steering_wheel_angle / p.steer.ratio;
+    let front = ackermann(d0, p.steer.ackermann, p.susp[0].track, p.vehicle.wheelbase);
+    let geom = [
+        front[0],
+        front[1],
+        inp.rear_steer_angle,
+        inp.rear_steer_angle,
+    ];
+    let fade = p.contact.fade_speed;
+    for i in 0..4 {
+        let k = corner_axle(i);
+        let (s, c) = geom[i].sin_cos();
+        let vxw = c * vpx[i] + s * vpy[i];
+        let vyw = -s * vpx[i] + c * vpy[i];
+        let re = p.wheel[k].rolling_radius;
+        // Low-speed contact damping (fades out by `fade_speed`).
+        let w = if vxw.abs() < fade {
+            (1.0 - vxw.abs() / fade).powi(2)
+        } else {
+            0.0
+        };
+        let kd = w / p.contact.damping_speed;
+        let kappa = x[KAPPA + i] + kd * (x[OMEGA + i] * re - vxw);
+        let alpha = (x[ALPHA + i] - kd * vyw).atan();
+        let gamma = match p.susp[k].kind {
+            SuspensionKind::Independent => -p.susp[k].camber_roll_coeff * x[ROLL],
+            SuspensionKind::SolidAxle => -x[ZU + 2 * k + 1],
+        };
+        let tin = TyreInput {
+            fz: fz[i],
+            kappa,
+            alpha,
+            gamma,
+            vx: vxw,
+            mu_scale: inp.friction_scale[i],
+            surface: p.surface[i],
+        };
+        let f = p.tyre[k].forces(&tin);
+        e.fx[i] = f.fx;
+        e.fy[i] = f.fy;
+        e.mz[i] = f.mz;
+        e.mu_peak[i] = f.mu_peak;
+    }
+    let mut delta = [0.0; 4];
+    for k in 0..2 {
+        let fy_axle = e.fy[2 * k] + e.fy[2 * k + 1];
+        for i in [2 * k, 2 * k + 1] {
+            delta[i] = geom[i] - p.steer.compliance[k] * fy_axle;
+        }
+    }
+    e.delta = delta;
+
+    // --- Forces on the body, per corner, then summed pairwise (mirror-exact). ---
+    let h = p.vehicle.cg_height;
+    let l = p.vehicle.wheelbase;
+    let mut wr = [Wrench::default(); 4];
+    let mut fxy = [[0.0; 2]; 4];
+    let mut fjack = [0.0; 4];
+    let mut fanti = [0.0; 4];
+    for i in 0..4 {
+        let k = corner_axle(i);
+        let (s, c) = delta[i].sin_cos();
+        let fxx = c * e.fx[i] - s * e.fy[i];
+        let fyy = s * e.fx[i] + c * e.fy[i];
+        fxy[i] = [fxx, fyy];
+        fjack[i] = d.jack[i] * fyy;
+        // Anti-dive/anti-squat: links carry `f` of the pitch load transfer of this force.
+        let sign = if k == 0 { -1.0 } else { 1.0 };
+        fanti[i] = sign * p.susp[k].anti_pitch * fxx * h / l;
+        let w = &mut wr[i];
+        w.add(&tilt, [d.cx[i], d.wy[i], -h_s], [fxx, 0.0, 0.0]);
+        w.add(
+            &tilt,
+            [d.cx[i], d.sy[i], d.z_rc[i]],
+            [0.0, fyy, fsusp[i] + fanti[i]],
+        );
+        w.add(&tilt, [d.cx[i], 0.0, d.z_rc[i]], [0.0, 0.0, fjack[i]]);
+        // Unsprung masses ride with the body in x and y: their velocity-dependent
+        // acceleration terms (the constant mass-matrix part is in `minv`).
+        let m = d.m_u[i];
+        let wv = cross(om, vel);
+        let px = [d.cx[i], d.wy[i], d.z_wc[i]];
+        let py = [d.cx[i], d.wy[i], d.z_rc[i]];
+        let cx_ = wv[0] + cross(om, cross(om, px))[0];
+        let cy_ = wv[1] + cross(om, cross(om, py))[1];
+        let (fx_, fy_) = (-m * cx_, -m * cy_);
+        w.f[0] += fx_;
+        w.f[1] += fy_;
+        w.m[0] += -py[2] * fy_;
+        w.m[1] += px[2] * fx_;
+        w.m[2] += py[0] * fy_ - py[1] * fx_;
+    }
+    let mut q = wr[0].plus(&wr[1]).plus(&wr[2].plus(&wr[3]));
+
+    // Gravity, aerodynamics, gyroscopic terms of the sprung body.
+    let m_s = d.m_s;
+    let mut body = Wrench::default();
+    body.add(&tilt, [0.0, 0.0, 0.0], [0.0, 0.0, -m_s * g]);
+    let vcg = tilt.to_yaw(vel);
+    let ae = &p.aero;
+    let qa = 0.5 * ae.air_density * ae.frontal_area;
+    let vrel_y = inp.crosswind - vcg[1];
+    let drag = -qa * ae.drag_coefficient * vcg[0] * vcg[0].abs();
+    let side_f = qa * ae.side_coefficient * vrel_y * vrel_y.abs();
+    let xcp = ae.cp_forward - d.x_s;
+    body.add(&tilt, [xcp, 0.0, ae.cp_height - h_s], [drag, side_f, 0.0]);
+    let v2 = vcg[0] * vcg[0];
+    body.add(
+        &tilt,
+        [d.a_s, 0.0, d.z_rc[0]],
+        [0.0, 0.0, qa * ae.lift_front * v2],
+    );
+    body.add(
+        &tilt,
+        [-d.b_s, 0.0, d.z_rc[2]],
+        [0.0, 0.0, qa * ae.lift_rear * v2],
+    );
+    let b = &p.body;
+    let iw = [
+        b.ixx * om[0] - b.ixz * om[2],
+        b.iyy * om[1],
+        b.izz * om[2] - b.ixz * om[0],
+    ];
+    let gyro = cross(om, iw);
+    let wv = cross(om, vel);
+    for k in 0..3 {
+        body.f[k] -= m_s * wv[k];
+        body.m[k] -= gyro[k];
+    }
+    q = q.plus(&body);
+    let ev = mat3_mul(&d.minv_even, [q.f[0], q.f[2], q.m[1]]);
+    let od = mat3_mul(&d.minv_odd, [q.f[1], q.m[0], q.m[2]]);
+    let (udot, wdot, qdot) = (ev[0], ev[1], ev[2]);
+    let (vdot, pdot, rdot) = (od[0], od[1], od[2]);
+    dx[U] = udot;
+    dx[V] = vdot;
+    dx[W] = wdot;
+    dx[P] = pdot;
+    dx[Q] = qdot;
+    dx[R] = rdot;
+    e.udot = udot;
+    e.vdot = vdot;
+
+    // Kinematics: Euler-angle rates and global velocity.
+    let tt = st / ct;
+    let qs_rc = om[1] * sp + om[2] * cp;
+    dx[ROLL] = om[0] + qs_rc * tt;
+    dx[PITCH] = om[1] * cp - om[2] * sp;
+    dx[YAW] = qs_rc / ct;
+    dx[X] = cy * vcg[0] - sy * vcg[1];
+    dx[Y] = sy * vcg[0] + cy * vcg[1];
+    dx[Z] = vcg[2];
+
+    // --- Unsprung vertical dynamics. ---
+    for k in 0..2 {
+        let (l_, r_) = (2 * k, 2 * k + 1);
+        let a = &p.susp[k];
+        match a.kind {
+            SuspensionKind::Independent => {
+                for i in [l_, r_] {
+                    let m = d.m_u[i];
+                    dx[ZU + i] = x[WU + i];
+                    dx[WU + i] = (fz[i] - fsusp[i] - fjack[i] - fanti[i] - m * g) / m;
+                }
+            }
+            SuspensionKind::SolidAxle => {
+                let ma = d.m_u[l_] + d.m_u[r_];
+                let ht = 0.5 * a.track;
+                let hs = 0.5 * a.spring_track;
+                let (_, ca) = x[ZU + r_].sin_cos();
+                dx[ZU + l_] = x[WU + l_];
+                dx[ZU + r_] = x[WU + r_];
+                dx[WU + l_] = ((fz[l_] + fz[r_])
+                    - (fsusp[l_] + fsusp[r_])
+                    - (fanti[l_] + fanti[r_])
+                    - ma * g)
+                    / ma;
+                // Lateral link (Panhard) force at roll-centre height: tyre forces less the
+                // axle's own lateral inertia (acceleration of its attachment point).
+                let pt = [d.cx[l_], 0.0, d.z_rc[l_]];
+                let alpha_b = [pdot, qdot, rdot];
+                let ay_pt = vdot + wv[1] + cross(alpha_b, pt)[1] + cross(om, cross(om, pt))[1];
+                let fy_tyres = fxy[l_][1] + fxy[r_][1];
+                let f_link = fy_tyres - ma * ay_pt;
+                let re = p.wheel[k].unloaded_radius;
+                let moment = ca * ht * (fz[l_] - fz[r_]) - hs * (fsusp[l_] - fsusp[r_])
+                    + re * fy_tyres
+                    + (a.roll_centre_height - re) * f_link;
+                dx[WU + r_] = moment / a.axle_roll_inertia;
+            }
+        }
+    }
+
+    // --- Wheel spin (truck eq 2.8 + brake + rolling resistance) and transient slip. ---
+    let tau = p.brake.hold_time_constant;
+    for i in 0..4 {
+        let k = corner_axle(i);
+        let wp = &p.wheel[k];
+        let om_w = x[OMEGA + i];
+        let re = wp.rolling_radius;
+        let m_rr = wp.rolling_resistance * fz[i] * re * (om_w / RR_OMEGA).tanh();
+        let t_other = inp.drive_torque[i] - e.fx[i] * re - m_rr;
+        // Regularised Coulomb brake: the torque that stops the wheel in `tau`, saturated.
+        let tb = inp.brake_torque[i].max(0.0);
+        let t_brake = (t_other + wp.inertia * om_w / tau).clamp(-tb, tb);
+        dx[OMEGA + i] = (t_other - t_brake) / wp.inertia;
+        let (s, c) = delta[i].sin_cos();
+        let vxw = c * vpx[i] + s * vpy[i];
+        let vyw = -s * vpx[i] + c * vpy[i];
+        let (dk, da) = p.tyre[k]
+            .relaxation
+            .rates(x[KAPPA + i], x[ALPHA + i], vxw, vyw, om_w * re);
+        dx[KAPPA + i] = dk;
+        dx[ALPHA + i] = da;
+        // Kingpin moment: aligning moment plus the lateral force on the mechanical trail.
+        e.kingpin[i] = e.mz[i] - p.steer.mechanical_trail * e.fy[i];
+    }
+
+    // --- Air-spring pipe air (truck eq 2.6). ---
+    for i in 0..4 {
+        let s = &p.susp[corner_axle(i)].spring;
+        if s.kind == SpringKind::Air {
+            dx[AIR_W + i] = x[AIR_V + i];
+            dx[AIR_V + i] = air_pipe_accel(s, xs[i], x[AIR_W + i], x[AIR_V + i]);
+        } else {
+            dx[AIR_W + i] = 0.0;
+            dx[AIR_V + i] = 0.0;
+        }
+    }
+}
+
+/// Builds the derived quantities and the static-equilibrium state for `p` at speed
+/// `p.initial_speed` on a flat road at height 0. Errors name the offending parameter.
+pub fn initialise(p: &Params, x: &mut [f64]) -> Result<Derived, String> {
+    use idx::*;
+    let g = p.vehicle.gravity;
+    let m = p.vehicle.mass;
+    let l = p.vehicle.wheelbase;
+    let a = p.vehicle.cg_to_front;
+    let b = l - a;
+    let mut d = Derived::default();
+    let mut m_u = [0.0; 4];
+    for (i, mu) in m_u.iter_mut().enumerate() {
+        *mu = p.susp[corner_axle(i)].unsprung_mass;
+    }
+    let (muf, mur) = (2.0 * m_u[0], 2.0 * m_u[2]);
+    let m_s = m - muf - mur;
+    // Sprung CG ahead of the total CG (unsprung masses sit on the axles).
+    let x_s = (-muf * a + mur * b) / m_s;
+    let a_s = a - x_s;
+    let b_s = l - a_s;
+    let rw = [p.wheel[0].unloaded_radius, p.wheel[1].unloaded_radius];
+    // Sprung CG height from the total CG height (unsprung CGs at the wheel centres).
+    let h_s = (m * p.vehicle.cg_height - muf * rw[0] - mur * rw[1]) / m_s;
+    if !(h_s > 0.0) {
+        return Err(format!(
+            "vehicle.cgHeight = {}: gives a sprung-mass CG height {h_s} m <= 0",
+            p.vehicle.cg_height
+        ));
+    }
+    d.m_s = m_s;
+    d.h_s = h_s;
+    d.a_s = a_s;
+    d.b_s = b_s;
+    d.x_s = x_s;
+    d.m_u = m_u;
+    // Aerodynamic lift at the initial speed is part of the static balance.
+    let qa = 0.5 * p.aero.air_density * p.aero.frontal_area * p.initial_speed * p.initial_speed;
+    let lift = [qa * p.aero.lift_front, qa * p.aero.lift_rear];
+    let sprung_axle = [m_s * g * b_s / l - lift[0], m_s * g * a_s / l - lift[1]];
+    for i in 0..4 {
+        let k = corner_axle(i);
+        let ax = &p.susp[k];
+        d.cx[i] = if k == 0 { a_s } else { -b_s };
+        d.wy[i] = side(i) * 0.5 * ax.track;
+        d.sy[i] = match ax.kind {
+            SuspensionKind::Independent => d.wy[i],
+            SuspensionKind::SolidAxle => side(i) * 0.5 * ax.spring_track,
+        };
+        d.z_rc[i] = ax.roll_centre_height - h_s;
+        d.z_wc[i] = rw[k] - h_s;
+        d.jack[i] = match ax.kind {
+            SuspensionKind::Independent => -side(i) * ax.roll_centre_height / (0.5 * ax.track),
+            SuspensionKind::SolidAxle => 0.0,
+        };
+        let load = 0.5 * sprung_axle[k];
+        if !(load > 0.0) {
+            return Err(format!(
+                "susp.{}: static spring load {load} N is not positive (aero lift exceeds weight?)",
+                crate::params::AXLES[k]
+            ));
+        }
+        let s = &ax.spring;
+        match s.kind {
+            SpringKind::Linear | SpringKind::Progressive => {
+                d.preload[i] = load;
+                d.x_static[i] = 0.0;
+            }
+            SpringKind::Table => {
+                d.preload[i] = 0.0;
+                d.x_static[i] = crate::elements::table_deflection_for(s, load)
+                    .ok_or_else(|| format!("susp.{}.spring.tableForce: table does not rise through the static load {load} N", crate::params::AXLES[k]))?;
+            }
+            SpringKind::Air => {
+                if s.air.levelling {
+                    d.preload[i] = load;
+                    d.x_static[i] = 0.0;
+                } else {
+                    d.preload[i] = s.air.static_force();
+                    // (P - Pa) A_e + C_e x = load with the pipe air at rest (w_s = x).
+                    d.x_static[i] = (load - d.preload[i]) / s.air.elastic_rate;
+                }
+            }
+        }
+        d.fz_static[i] = load + m_u[i] * g;
+    }
+    // Body attitude from the static deflections (front and rear means).
+    let xf = 0.5 * (d.x_static[0] + d.x_static[1]);
+    let xr = 0.5 * (d.x_static[2] + d.x_static[3]);
+    let (zf, zr) = (-xf, -xr);
+    let dz = (b_s * zf + a_s * zr) / l;
+    let pitch = (zr - zf) / l;
+    for i in 0..4 {
+        let k = corner_axle(i);
+        d.zc_ref[i] = h_s + d.z_rc[i];
+        d.zu_ref[i] = rw[k] - d.fz_static[i] / p.tyre[k].vertical.stiffness;
+    }
+    d.z_static = h_s + dz;
+    // Composite mass matrix: sprung body + unsprung masses riding with it in x and y.
+    let bp = &p.body;
+    let mut me = [[0.0; 3]; 3];
+    let mut mo = [[0.0; 3]; 3];
+    me[0][0] = m_s;
+    me[1][1] = m_s;
+    me[2][2] = bp.iyy;
+    mo[0][0] = m_s;
+    mo[1][1] = bp.ixx;
+    mo[2][2] = bp.izz;
+    mo[1][2] = -bp.ixz;
+    mo[2][1] = -bp.ixz;
+    for i in 0..4 {
+        let mi = m_u[i];
+        let (xi, yi, zx, zy) = (d.cx[i], d.wy[i], d.z_wc[i], d.z_rc[i]);
+        // x-row of J_i = [1, 0, 0, 0, zx, -yi] over (u, v, w, p, q, r).
+        me[0][0] += mi;
+        me[0][2] += mi * zx;
+        me[2][0] += mi * zx;
+        me[2][2] += mi * zx * zx;
+        mo[2][2] += mi * yi * yi;
+        // y-row of J_i = [0, 1, 0, -zy, 0, xi].
+        mo[0][0] += mi;
+        mo[0][1] -= mi * zy;
+        mo[1][0] -= mi * zy;
+        mo[0][2] += mi * xi;
+        mo[2][0] += mi * xi;
+        mo[1][1] += mi * zy * zy;
+        mo[1][2] -= mi * zy * xi;
+        mo[2][1] -= mi * zy * xi;
+        mo[2][2] += mi * xi * xi;
+    }
+    d.minv_even = invert3(&me).ok_or("body.Iyy: composite pitch mass matrix is singular")?;
+    d.minv_odd = invert3(&mo)
+        .ok_or("body.Ixx/body.Izz/body.Ixz: composite roll-yaw mass matrix is singular")?;
+
+    // State at static equilibrium.
+    for v in x.iter_mut() {
+        *v = 0.0;
+    }
+    x[Z] = d.z_static;
+    x[PITCH] = pitch;
+    x[U] = p.initial_speed;
+    for k in 0..2 {
+        let (l_, r_) = (2 * k, 2 * k + 1);
+        match p.susp[k].kind {
+            SuspensionKind::Independent => {
+                x[ZU + l_] = d.zu_ref[l_];
+                x[ZU + r_] = d.zu_ref[r_];
+            }
+            SuspensionKind::SolidAxle => {
+                x[ZU + l_] = d.zu_ref[l_];
+                x[ZU + r_] = 0.0;
+            }
+        }
+    }
+    for i in 0..4 {
+        let k = corner_axle(i);
+        x[OMEGA + i] = p.initial_speed / p.wheel[k].rolling_radius;
+        x[AIR_W + i] = d.x_static[i];
+    }
+    Ok(d)
+}
+
+fn invert3(m: &[[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
+    let mm = nalgebra::Matrix3::new(
+        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
+    );
+    let inv = mm.try_inverse()?;
+    let mut out = [[0.0; 3]; 3];
+    for (r, row) in out.iter_mut().enumerate() {
+        for (c, v) in row.iter_mut().enumerate() {
+            *v = inv[(r, c)];
+        }
+    }
+    if out.iter().flatten().all(|v| v.is_finite()) {
+        Some(out)
+    } else {
+        None
+    }
+}

@@ -1,0 +1,63 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use vehicle::{Params, SimError, Vehicle};
+
+/// Default car with aero lift, drag and rolling resistance removed.
+pub fn clean_params() -> Params {
+    let mut p = Params::default();
+    p.aero.drag_coefficient = 0.0;
+    p.aero.lift_front = 0.0;
+    p.aero.lift_rear = 0.0;
+    for w in &mut p.wheel {
+        w.rolling_resistance = 0.0;
+    }
+    p
+}
+
+/// Linear tyres with an understeering stiffness split, no steer compliance, parallel
+/// steering: the bicycle-model reference car.
+pub fn linear_params() -> Params {
+    let mut p = clean_params();
+    for t in &mut p.tyre {
+        t.law = tyre::LawKind::Linear;
+    }
+    p.tyre[0].linear.cornering_stiffness = 55_000.0;
+    p.tyre[1].linear.cornering_stiffness = 70_000.0;
+    p.steer.compliance = [0.0, 0.0];
+    p.steer.ackermann = 0.0;
+    p
+}
+
+pub fn init(p: Params) -> Vehicle {
+    let mut v = Vehicle::new(p);
+    v.initialise(0.0).expect("initialise");
+    v
+}
+
+/// Runs to `t_end` in communication steps `dt`, calling `each` before every step.
+pub fn run(
+    v: &mut Vehicle,
+    t_end: f64,
+    dt: f64,
+    mut each: impl FnMut(&mut Vehicle),
+) -> Result<(), SimError> {
+    let t0 = v.time();
+    let n = ((t_end - t0) / dt).round() as u64;
+    for i in 1..=n {
+        each(v);
+        v.advance_to(t0 + i as f64 * dt)?;
+    }
+    Ok(())
+}
+
+/// Proportional speed hold with equal drive/brake torque on all wheels.
+pub fn hold_speed(v: &mut Vehicle, target: f64) {
+    let err = target - v.out.u;
+    let t = 2000.0 * err;
+    v.inputs.drive_torque = [t; 4];
+}
+
+pub fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
