@@ -1,1 +1,24 @@
-fn main() {}
+//! Writes `$OUT_DIR/Chassis.h` from `src/fmi2_exports.rs` with cbindgen. The header names the
+//! official FMI typedefs without defining them: include `fmi2Functions.h` first.
+//! tests/c_signatures.rs compiles it against the official headers.
+
+use std::path::PathBuf;
+
+fn main() {
+    let root = PathBuf::from(
+        std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"),
+    );
+    let out =
+        PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR")).join("Chassis.h");
+    for f in ["build.rs", "cbindgen.toml", "src/fmi2_exports.rs"] {
+        println!("cargo:rerun-if-changed={f}");
+    }
+    let config =
+        cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml is valid");
+    cbindgen::Builder::new()
+        .with_config(config)
+        .with_src(root.join("src/fmi2_exports.rs"))
+        .generate()
+        .expect("cbindgen can read src/fmi2_exports.rs")
+        .write_to_file(out);
+}

@@ -84,3 +84,41 @@ pub struct fmi2CallbackFunctions {
     pub stepFinished: fmi2StepFinished,
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The sizes and values of fmi2TypesPlatform.h / fmi2FunctionTypes.h (the C check in
+    /// tests/c_signatures.rs sees names only, this sees what is behind them).
+    #[test]
+    fn layout_matches_the_official_headers() {
+        assert_eq!(size_of::<fmi2ValueReference>(), size_of::<c_uint>());
+        assert_eq!(size_of::<fmi2Real>(), 8);
+        assert_eq!(size_of::<fmi2Boolean>(), size_of::<c_int>());
+        assert_eq!(size_of::<fmi2Status>(), size_of::<c_int>());
+        assert_eq!(size_of::<fmi2Type>(), size_of::<c_int>());
+        assert_eq!(size_of::<fmi2StatusKind>(), size_of::<c_int>());
+        assert_eq!(
+            size_of::<fmi2CallbackFunctions>(),
+            5 * size_of::<*const c_void>()
+        );
+        assert_eq!(size_of::<fmi2CallbackLogger>(), size_of::<*const c_void>());
+        use fmi2Status::*;
+        let values = [
+            fmi2OK,
+            fmi2Warning,
+            fmi2Discard,
+            fmi2Error,
+            fmi2Fatal,
+            fmi2Pending,
+        ]
+        .map(|s| s as i32);
+        assert_eq!(values, [0, 1, 2, 3, 4, 5]);
+        assert_eq!(
+            (fmi2Type::fmi2ModelExchange.0, fmi2Type::fmi2CoSimulation.0),
+            (0, 1)
+        );
+        assert_eq!(fmi2StatusKind::fmi2Terminated.0, 3);
+    }
+}
