@@ -20,6 +20,21 @@
 //! 5. wheel spin: subtract `f.fx * r_e` and `p.rolling.moment(fz, omega, r_e)`.
 //!
 //! docs/tyre.md has the equations, seed citations and `.tir` mapping.
+//!
+//! ```
+//! use tyre::{ForceLaw, LawKind, Surface, TyreInput, TyreParams};
+//!
+//! // Braking at the Burckhardt dry-asphalt peak (truck eq 2.10, Table 1): s = 0.170.
+//! let p = TyreParams { law: LawKind::Burckhardt, ..Default::default() };
+//! let input = TyreInput { fz: 4000.0, kappa: -0.170, surface: Surface::DryAsphalt, ..Default::default() };
+//! let f = p.forces(&input);
+//! assert!((f.fx / 4000.0 + 1.171).abs() < 1e-3 && (f.mu_peak - 1.171).abs() < 1e-3);
+//! assert!((f.eta(4000.0) - 1.0).abs() < 1e-6);
+//!
+//! // Magic Formula at small slip angle: F_y = K_y alpha, K_y = 59.4 kN/rad at 4 kN.
+//! let mf = TyreParams::default().forces(&TyreInput { fz: 4000.0, alpha: 1e-4, ..Default::default() });
+//! assert!((mf.fy - 5.943).abs() < 1e-3);
+//! ```
 
 use serde::{Deserialize, Serialize};
 

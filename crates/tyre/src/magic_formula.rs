@@ -172,6 +172,8 @@ impl Default for MagicFormula {
 
 /// Smallest friction used to form `B = K / (C D)`; keeps B finite when `mu_scale` is 0.
 const MU_FLOOR: f64 = 1e-9;
+/// Smallest shape factor used, for the same reason (a zero `PCX1`/`PCY1` parameter).
+const C_FLOOR: f64 = 1e-6;
 
 /// Load-dependent quantities of one evaluation, per unit load so that nothing divides by F_z.
 struct Loaded {
@@ -229,7 +231,7 @@ impl MagicFormula {
     }
 
     fn curve_x(&self, l: &Loaded, kappa: f64) -> MfCurve {
-        let c = self.PCX1;
+        let c = self.PCX1.max(C_FLOOR);
         let sh = self.PHX1 + self.PHX2 * l.dfz;
         let sign = if kappa + sh < 0.0 { -1.0 } else { 1.0 };
         let e = ((self.PEX1 + self.PEX2 * l.dfz + self.PEX3 * l.dfz * l.dfz)
@@ -246,7 +248,7 @@ impl MagicFormula {
     }
 
     fn curve_y(&self, l: &Loaded, gamma: f64) -> MfCurve {
-        let c = self.PCY1;
+        let c = self.PCY1.max(C_FLOOR);
         MfCurve {
             b: l.ky / (c * l.mu_y.max(MU_FLOOR)),
             c,
@@ -261,8 +263,8 @@ impl MagicFormula {
 }
 
 impl ForceLaw for MagicFormula {
-    /// Combined slip by normalised slips (Bakker, Nyborg & Pacejka 1987; the brush-model
-    /// combination, Pacejka 2012 sec 3.3): `u_x = K_x (kappa + S_hx) / D_x`,
+    /// Combined slip by normalised slips (after Bakker, Nyborg & Pacejka 1987; the brush-model
+    /// combination, Pacejka 2012 ch 3): `u_x = K_x (kappa + S_hx) / D_x`,
     /// `u_y = K_y (alpha + S_hy) / D_y`, `rho = |u|`, and each force is its pure curve taken at
     /// the resultant, `F_x = D_x (u_x / rho) f_x(rho)`, `F_y = D_y (u_y / rho) f_y(rho)`, where
     /// `f(rho) = sin(C atan(B x - E (B x - atan B x)))` at `B x = rho / C`. Since `|f| <= 1`,
@@ -273,8 +275,9 @@ impl ForceLaw for MagicFormula {
         let l = self.loaded(i.fz, i.gamma, i.mu_scale);
         let cx = self.curve_x(&l, i.kappa);
         let cy = self.curve_y(&l, i.gamma);
-        let ux = (i.kappa + cx.sh) * l.kx / l.mu_x.max(MU_FLOOR);
-        let uy = (i.alpha + cy.sh) * l.ky / l.mu_y.max(MU_FLOOR);
+        // Normalised slips u = K x / D = B C x.
+        let ux = cx.b * cx.c * (i.kappa + cx.sh);
+        let uy = cy.b * cy.c * (i.alpha + cy.sh);
         let rho = ux.hypot(uy);
         let mut fx = cx.d * ux * curve_per_rho(rho, cx.c, cx.e) + cx.sv;
         let mut fy = cy.d * uy * curve_per_rho(rho, cy.c, cy.e) + cy.sv;

@@ -146,3 +146,34 @@ fn aligning_moment_trail_is_about_25_mm_at_small_slip_and_vanishes_at_saturation
     let sliding = at(&mf, 4000.0, 0.0, 0.5);
     assert_eq!(sliding.mz, 0.0);
 }
+
+#[test]
+fn pure_slip_is_hassan_eq_8_including_shifts() {
+    // Outside the peak (where the vertical shift could be clipped) the combined law in pure
+    // slip is exactly D sin(C atan(B phi)) + S_v with phi from the shifted slip.
+    let mf = MagicFormula {
+        PHY1: 0.004,
+        PVY1: 0.03,
+        PHX1: 0.002,
+        PVX1: -0.02,
+        ..MagicFormula::default()
+    };
+    for fz in [2000.0, 4000.0, 6000.0] {
+        let cy = mf.lateral_curve(fz, 0.0, 1.0);
+        let cx = mf.longitudinal_curve(fz, 0.0, 1.0);
+        for alpha in [-0.3, -0.05, 0.0, 0.02, 0.05] {
+            // kappa = -S_hx puts the longitudinal slip at zero so the lateral curve is pure.
+            let f = at(&mf, fz, -0.002, alpha);
+            assert!(
+                (f.fy - cy.force(alpha)).abs() < 1e-9 * fz,
+                "{fz} {alpha}: {} {}",
+                f.fy,
+                cy.force(alpha)
+            );
+        }
+        for kappa in [0.01, 0.05, 0.5] {
+            let f = at(&mf, fz, kappa, -0.004);
+            assert!((f.fx - cx.force(kappa)).abs() < 1e-9 * fz);
+        }
+    }
+}
