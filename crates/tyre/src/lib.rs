@@ -136,9 +136,12 @@ pub trait ForceLaw {
 /// Which force law an axle uses (FMI Enumeration `tyre.<axle>.law`, 1-based).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 pub enum LawKind {
+    /// [`MagicFormula`] (Hassan eq 8), the default.
     #[default]
     MagicFormula = 1,
+    /// [`Burckhardt`] (truck eqs 2.10-2.14), surface per wheel.
     Burckhardt = 2,
+    /// [`Linear`], for bicycle-model checks.
     Linear = 3,
 }
 
