@@ -1,0 +1,131 @@
+//! Built-in manoeuvres for the Chassis FMU: steering programs, road profiles, speed
+//! control and stability monitors. Pure Rust; no FMI, no vehicle internals. The FMU calls
+//! [`Program::commands`] before and [`monitor::Monitors::update`] after every internal
+//! step of the vehicle, so signals and monitors live on the internal time grid and do not
+//! depend on the communication step.
+
+pub mod monitor;
+pub mod road;
+pub mod speed;
+pub mod steering;
+
+use serde::{Deserialize, Serialize};
+
+pub use monitor::{Mechanism, Monitors, Sample, SwdTiming};
+pub use road::{Road, RoadKind, RoadParams};
+pub use speed::{SpeedMode, SpeedParams, SpeedPlant, SpeedState};
+pub use steering::{SteeringKind, SteeringParams, SteeringState};
+
+/// All parameters of the built-in programs.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ProgramParams {
+    pub steering: SteeringParams,
+    pub speed: SpeedParams,
+    pub road: RoadParams,
+}
+
+impl ProgramParams {
+    pub fn validate(&self) -> Vec<String> {
+        let mut m = self.steering.validate();
+        m.extend(self.speed.validate());
+        m.extend(self.road.validate());
+        m
+    }
+}
+
+/// What the program reads from the vehicle before a step.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Feedback {
+    /// Forward speed, m/s.
+    pub u: f64,
+    /// Roll rate, rad/s.
+    pub roll_rate: f64,
+}
+
+/// What the program commands for the next internal step; the FMU adds these to the
+/// external inputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Commands {
+    /// Steering-wheel angle, rad.
+    pub steering_wheel_angle: f64,
+    /// Drive and brake torques per wheel, N m.
+    pub drive_torque: [f64; 4],
+    pub brake_torque: [f64; 4],
+    /// Road height and rate per wheel, m and m/s.
+    pub road_height: [f64; 4],
+    pub road_height_rate: [f64; 4],
+}
+
+/// Parameters plus the state the programs carry from step to step.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Program {
+    pub params: ProgramParams,
+    pub road: Road,
+    pub steering_state: SteeringState,
+    pub speed_state: SpeedState,
+    /// Speed the controller holds (the initial speed), m/s.
+    pub target_speed: f64,
+    /// Distance travelled by the front axle, m.
+    pub distance: f64,
+    pub monitors: Monitors,
+}
+
+impl Program {
+    /// Ready to run from the start: generates the road, clears states and monitors.
+    pub fn start(params: ProgramParams, target_speed: f64) -> Self {
+        Self {
+            road: Road::new(params.road.clone()),
+            params,
+            target_speed,
+            ..Default::default()
+        }
+    }
+
+    /// Commands for the internal step from `t` to `t + h`.
+    pub fn commands(
+        &mut self,
+        t: f64,
+        h: f64,
+        fb: Feedback,
+        plant: &SpeedPlant,
+        wheelbase: f64,
+    ) -> Commands {
+        let p = &self.params;
+        let steering_wheel_angle = p.steering.angle(t, fb.roll_rate, &mut self.steering_state);
+        let (drive_torque, brake_torque) = p.speed.torques(
+            t,
+            h,
+            fb.u,
+            self.target_speed,
+            p.steering.start_time,
+            plant,
+            &mut self.speed_state,
+        );
+        let (road_height, road_height_rate) = self.road.heights(t, self.distance, fb.u, wheelbase);
+        self.distance += fb.u * h;
+        Commands {
+            steering_wheel_angle,
+            drive_torque,
+            brake_torque,
+            road_height,
+            road_height_rate,
+        }
+    }
+
+    /// Sine-with-dwell timing when that program runs.
+    pub fn swd_timing(&self) -> Option<SwdTiming> {
+        let s = &self.params.steering;
+        (s.kind == SteeringKind::SineWithDwell).then(|| SwdTiming {
+            start: s.start_time,
+            completion: s.start_time + 1.0 / s.frequency + s.dwell_time,
+            reversal: s.start_time + 0.5 / s.frequency,
+            sign: if s.amplitude >= 0.0 { 1.0 } else { -1.0 },
+        })
+    }
+
+    /// Update the monitors after an internal step.
+    pub fn observe(&mut self, sample: &Sample) {
+        let swd = self.swd_timing();
+        self.monitors.update(sample, swd.as_ref());
+    }
+}

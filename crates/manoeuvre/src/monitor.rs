@@ -1,0 +1,263 @@
+//! Stability monitors updated on every internal step, so their values do not depend on
+//! the communication step: running maxima, first threshold-crossing times (interpolated
+//! inside the step), two-wheel lift-off, the instability mechanism (truck sec 3.1-3.3)
+//! and the FMVSS 126 sine-with-dwell criteria.
+
+use serde::{Deserialize, Serialize};
+
+/// Rollover warning threshold on |LTR| (truck sec 2.3).
+pub const LTR_WARNING: f64 = 0.8;
+/// Wheel lift-off on |LTR| (truck sec 2.3).
+pub const LTR_LIFT: f64 = 1.0;
+/// Friction saturation on eta_max (truck eq 2.17). A tyre at its peak gives eta = 1 to
+/// rounding, so the test allows 1e-6.
+pub const ETA_SATURATION: f64 = 1.0 - 1e-6;
+/// Two-wheel lift-off: both wheels of one side 5 cm (2 in, NHTSA) off the road.
+pub const LIFT_GAP: f64 = 0.05;
+
+/// Dominant instability mechanism (FMI Enumeration `monitor.mechanism`, 1-based).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum Mechanism {
+    #[default]
+    Stable = 1,
+    /// |LTR| passed 0.8 first and never reached 1.
+    RolloverWarning = 2,
+    /// |LTR| passed 0.8 first and reached 1.
+    WheelLiftOff = 3,
+    /// eta_max reached 1 first (or without LTR passing 0.8).
+    SideSlip = 4,
+    /// Both wheel lift-off and friction saturation happened.
+    Combined = 5,
+}
+
+/// What the monitors read from the vehicle after each internal step.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Sample {
+    pub t: f64,
+    /// Signed LTR per axle.
+    pub ltr: [f64; 2],
+    pub eta_max: f64,
+    /// Roll angle, rad.
+    pub roll: f64,
+    /// Lateral acceleration, m/s^2.
+    pub ay: f64,
+    /// Body slip angle, rad.
+    pub sideslip: f64,
+    /// Yaw rate, rad/s.
+    pub yaw_rate: f64,
+    /// Contact gaps `[fl, fr, rl, rr]`, m.
+    pub gap: [f64; 4],
+    /// Global position and heading of the CG.
+    pub x: f64,
+    pub y: f64,
+    pub heading: f64,
+}
+
+/// Sine-with-dwell timing the monitors need (from the steering program).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SwdTiming {
+    /// Start of steer, s.
+    pub start: f64,
+    /// Completion of steer, s.
+    pub completion: f64,
+    /// Time the steering crosses zero into the second lobe, s.
+    pub reversal: f64,
+    /// Sign of the first steer (+1 left).
+    pub sign: f64,
+}
+
+/// FMVSS 126 sine-with-dwell results.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Swd {
+    /// Peak yaw rate of the reversal lobe (magnitude), rad/s.
+    pub peak_yaw_rate: f64,
+    /// Yaw rate 1.0 s and 1.75 s after completion of steer, rad/s (signed like the peak).
+    pub yaw_rate_1000: Option<f64>,
+    pub yaw_rate_1750: Option<f64>,
+    /// Lateral displacement of the CG 1.07 s after the start of steer, relative to the
+    /// initial position and heading, m, positive towards the first steer.
+    pub lateral_displacement: Option<f64>,
+    /// Position and heading at the start of steer.
+    pub origin: Option<(f64, f64, f64)>,
+}
+
+impl Swd {
+    /// Yaw-rate ratio at 1.0 s (FMVSS 126 requires <= 0.35); -1 when not available.
+    pub fn ratio_1000(&self) -> f64 {
+        ratio(self.yaw_rate_1000, self.peak_yaw_rate)
+    }
+    /// Yaw-rate ratio at 1.75 s (FMVSS 126 requires <= 0.20); -1 when not available.
+    pub fn ratio_1750(&self) -> f64 {
+        ratio(self.yaw_rate_1750, self.peak_yaw_rate)
+    }
+}
+
+fn ratio(r: Option<f64>, peak: f64) -> f64 {
+    match r {
+        Some(r) if peak > 0.0 => r / peak,
+        _ => -1.0,
+    }
+}
+
+/// The monitors. Times are -1 until the event happens.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Monitors {
+    pub max_abs_ltr: [f64; 2],
+    pub max_eta: f64,
+    pub max_abs_roll: f64,
+    pub max_abs_ay: f64,
+    pub max_abs_sideslip: f64,
+    /// First time max |LTR| of the axles exceeds 0.8, s.
+    pub t_ltr_warning: f64,
+    /// First time it reaches 1, s.
+    pub t_ltr_lift: f64,
+    /// First time eta_max reaches 1, s.
+    pub t_eta_saturation: f64,
+    pub two_wheel_lift_off: bool,
+    /// First time of two-wheel lift-off, s.
+    pub t_two_wheel_lift_off: f64,
+    pub swd: Swd,
+    /// The previous sample's values, for interpolating crossing times inside a step.
+    last_t: Option<f64>,
+    last_abs_ltr: f64,
+    last_eta: f64,
+    last_yaw: f64,
+    last_lat: f64,
+}
+
+impl Default for Monitors {
+    fn default() -> Self {
+        Self {
+            max_abs_ltr: [0.0; 2],
+            max_eta: 0.0,
+            max_abs_roll: 0.0,
+            max_abs_ay: 0.0,
+            max_abs_sideslip: 0.0,
+            t_ltr_warning: -1.0,
+            t_ltr_lift: -1.0,
+            t_eta_saturation: -1.0,
+            two_wheel_lift_off: false,
+            t_two_wheel_lift_off: -1.0,
+            swd: Swd::default(),
+            last_t: None,
+            last_abs_ltr: 0.0,
+            last_eta: 0.0,
+            last_yaw: 0.0,
+            last_lat: 0.0,
+        }
+    }
+}
+
+/// Time at which a signal going from `a` (at `t0`) to `b` (at `t1`) crosses `level`.
+fn crossing(t0: f64, a: f64, t1: f64, b: f64, level: f64) -> f64 {
+    if b == a {
+        return t1;
+    }
+    (t0 + (t1 - t0) * (level - a) / (b - a)).clamp(t0, t1)
+}
+
+fn lateral(origin: (f64, f64, f64), x: f64, y: f64, sign: f64) -> f64 {
+    let (x0, y0, psi0) = origin;
+    sign * (-(x - x0) * psi0.sin() + (y - y0) * psi0.cos())
+}
+
+impl Monitors {
+    /// Take one internal-step sample. `swd` gives the sine-with-dwell timing when that program runs.
+    pub fn update(&mut self, s: &Sample, swd: Option<&SwdTiming>) {
+        let abs_ltr = s.ltr[0].abs().max(s.ltr[1].abs());
+        for k in 0..2 {
+            self.max_abs_ltr[k] = self.max_abs_ltr[k].max(s.ltr[k].abs());
+        }
+        self.max_eta = self.max_eta.max(s.eta_max);
+        self.max_abs_roll = self.max_abs_roll.max(s.roll.abs());
+        self.max_abs_ay = self.max_abs_ay.max(s.ay.abs());
+        self.max_abs_sideslip = self.max_abs_sideslip.max(s.sideslip.abs());
+        let (t0, ltr0, eta0) = match self.last_t {
+            Some(t) => (t, self.last_abs_ltr, self.last_eta),
+            None => (s.t, abs_ltr, s.eta_max),
+        };
+        if self.t_ltr_warning < 0.0 && abs_ltr > LTR_WARNING {
+            self.t_ltr_warning = crossing(t0, ltr0, s.t, abs_ltr, LTR_WARNING);
+        }
+        if self.t_ltr_lift < 0.0 && abs_ltr >= LTR_LIFT {
+            self.t_ltr_lift = crossing(t0, ltr0, s.t, abs_ltr, LTR_LIFT);
+        }
+        if self.t_eta_saturation < 0.0 && s.eta_max >= ETA_SATURATION {
+            self.t_eta_saturation = crossing(t0, eta0, s.t, s.eta_max, ETA_SATURATION);
+        }
+        let left = s.gap[0] >= LIFT_GAP && s.gap[2] >= LIFT_GAP;
+        let right = s.gap[1] >= LIFT_GAP && s.gap[3] >= LIFT_GAP;
+        if (left || right) && !self.two_wheel_lift_off {
+            self.two_wheel_lift_off = true;
+            self.t_two_wheel_lift_off = s.t;
+        }
+        if let Some(w) = swd {
+            self.update_swd(s, t0, w);
+        }
+        self.last_t = Some(s.t);
+        self.last_abs_ltr = abs_ltr;
+        self.last_eta = s.eta_max;
+        self.last_yaw = s.yaw_rate;
+    }
+
+    fn update_swd(&mut self, s: &Sample, t0: f64, w: &SwdTiming) {
+        let sw = &mut self.swd;
+        if sw.origin.is_none() && s.t >= w.start {
+            sw.origin = Some((s.x, s.y, s.heading));
+        }
+        let Some(origin) = sw.origin else { return };
+        let lat = lateral(origin, s.x, s.y, w.sign);
+        // Peak yaw rate of the reversal lobe: yaw rate against the first steer.
+        if s.t >= w.reversal && s.t <= w.completion + 1.75 {
+            sw.peak_yaw_rate = sw.peak_yaw_rate.max(-w.sign * s.yaw_rate);
+        }
+        let interp = |target: f64, a: f64, b: f64| -> Option<f64> {
+            if t0 < target && s.t >= target {
+                let f = if s.t > t0 {
+                    (target - t0) / (s.t - t0)
+                } else {
+                    1.0
+                };
+                Some(a + f * (b - a))
+            } else {
+                None
+            }
+        };
+        if sw.yaw_rate_1000.is_none() {
+            sw.yaw_rate_1000 = interp(
+                w.completion + 1.0,
+                -w.sign * self.last_yaw,
+                -w.sign * s.yaw_rate,
+            );
+        }
+        if sw.yaw_rate_1750.is_none() {
+            sw.yaw_rate_1750 = interp(
+                w.completion + 1.75,
+                -w.sign * self.last_yaw,
+                -w.sign * s.yaw_rate,
+            );
+        }
+        if sw.lateral_displacement.is_none() {
+            sw.lateral_displacement = interp(w.start + 1.07, self.last_lat, lat);
+        }
+        self.last_lat = lat;
+    }
+
+    /// The instability mechanism: whichever threshold was crossed first (truck sec 3).
+    pub fn mechanism(&self) -> Mechanism {
+        let lift = self.t_ltr_lift >= 0.0;
+        let saturated = self.t_eta_saturation >= 0.0;
+        let warned = self.t_ltr_warning >= 0.0;
+        if lift && saturated {
+            Mechanism::Combined
+        } else if saturated && (!warned || self.t_eta_saturation < self.t_ltr_warning) {
+            Mechanism::SideSlip
+        } else if lift {
+            Mechanism::WheelLiftOff
+        } else if warned {
+            Mechanism::RolloverWarning
+        } else {
+            Mechanism::Stable
+        }
+    }
+}

@@ -1,0 +1,135 @@
+//! Speed control through wheel torques only (the vehicle has no other actuator).
+
+use serde::{Deserialize, Serialize};
+
+/// Speed mode (FMI Enumeration `speed.mode`, 1-based).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum SpeedMode {
+    /// Torques come from the inputs only.
+    #[default]
+    External = 1,
+    /// PI control of the forward speed at the initial speed, through drive and brake torques.
+    Hold = 2,
+    /// Hold the initial speed until the manoeuvre starts, then release the throttle (Allen,
+    /// computer simulation section: coast through the manoeuvre).
+    ReleaseAtStart = 3,
+}
+
+/// Speed-controller parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SpeedParams {
+    /// Mode [`speed.mode`]. Default External.
+    pub mode: SpeedMode,
+    /// Proportional gain: commanded longitudinal acceleration per speed error, 1/s
+    /// [`speed.kp`]. Default 2 (error halves in about 0.35 s).
+    pub kp: f64,
+    /// Integral gain, 1/s^2 [`speed.ki`]. Default 0.5 (removes the drag and rolling
+    /// resistance offset within a few seconds, damping ratio about 1.4 with kp).
+    pub ki: f64,
+    /// Share of the drive force on the front axle, 0 = rear-wheel drive, 1 = front-wheel
+    /// drive [`speed.frontDriveShare`]. Default 0 (rear). Braking is split by axle load share.
+    pub front_drive_share: f64,
+    /// Largest commanded acceleration magnitude, m/s^2 [`speed.maxAcceleration`]. Default 4.
+    pub max_acceleration: f64,
+}
+
+impl Default for SpeedParams {
+    fn default() -> Self {
+        Self {
+            mode: SpeedMode::External,
+            kp: 2.0,
+            ki: 0.5,
+            front_drive_share: 0.0,
+            max_acceleration: 4.0,
+        }
+    }
+}
+
+impl SpeedParams {
+    pub fn validate(&self) -> Vec<String> {
+        let mut m = Vec::new();
+        for (name, v) in [("speed.kp", self.kp), ("speed.ki", self.ki)] {
+            if !(v.is_finite() && v >= 0.0) {
+                m.push(format!("{name} = {v}: must be finite and >= 0"));
+            }
+        }
+        if !(self.front_drive_share.is_finite() && (0.0..=1.0).contains(&self.front_drive_share)) {
+            m.push(format!(
+                "speed.frontDriveShare = {}: must lie in [0, 1]",
+                self.front_drive_share
+            ));
+        }
+        if !(self.max_acceleration.is_finite() && self.max_acceleration > 0.0) {
+            m.push(format!(
+                "speed.maxAcceleration = {}: must be finite and > 0",
+                self.max_acceleration
+            ));
+        }
+        m
+    }
+}
+
+/// Controller state: the integral of the speed error.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SpeedState {
+    pub integral: f64,
+}
+
+/// What the controller needs to know about the vehicle.
+#[derive(Clone, Copy, Debug)]
+pub struct SpeedPlant {
+    /// Total mass, kg.
+    pub mass: f64,
+    /// Rolling radius per axle, m.
+    pub radius: [f64; 2],
+    /// Static front axle load share, -.
+    pub front_load_share: f64,
+}
+
+impl SpeedParams {
+    /// Wheel torques `(drive[4], brake[4])` (N m) at time `t`, holding `target` (m/s) from the
+    /// measured forward speed `u`, advancing the integrator by `h` (s). `manoeuvre_start` is the
+    /// time at which `ReleaseAtStart` lets go.
+    #[allow(clippy::too_many_arguments)]
+    pub fn torques(
+        &self,
+        t: f64,
+        h: f64,
+        u: f64,
+        target: f64,
+        manoeuvre_start: f64,
+        plant: &SpeedPlant,
+        st: &mut SpeedState,
+    ) -> ([f64; 4], [f64; 4]) {
+        let active = match self.mode {
+            SpeedMode::External => false,
+            SpeedMode::Hold => true,
+            SpeedMode::ReleaseAtStart => t < manoeuvre_start,
+        };
+        if !active {
+            return ([0.0; 4], [0.0; 4]);
+        }
+        let e = target - u;
+        let raw = self.kp * e + self.ki * st.integral;
+        let acc = raw.clamp(-self.max_acceleration, self.max_acceleration);
+        // Anti-windup: integrate only while the command is not saturated against the error.
+        if raw == acc || raw.signum() != e.signum() {
+            st.integral += e * h;
+        }
+        let force = plant.mass * acc;
+        let mut drive = [0.0; 4];
+        let mut brake = [0.0; 4];
+        if force >= 0.0 {
+            let share = [self.front_drive_share, 1.0 - self.front_drive_share];
+            for c in 0..4 {
+                drive[c] = 0.5 * force * share[c / 2] * plant.radius[c / 2];
+            }
+        } else {
+            let share = [plant.front_load_share, 1.0 - plant.front_load_share];
+            for c in 0..4 {
+                brake[c] = -0.5 * force * share[c / 2] * plant.radius[c / 2];
+            }
+        }
+        (drive, brake)
+    }
+}

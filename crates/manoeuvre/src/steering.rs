@@ -1,0 +1,223 @@
+//! Built-in steering-wheel programs. Angles are steering-wheel angles in rad, positive
+//! steers left (ISO 8855); the sign of `amplitude` sets the direction of the first steer.
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Which program drives the steering wheel (FMI Enumeration `manoeuvre.kind`, 1-based).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum SteeringKind {
+    /// No built-in signal: only the external steering input.
+    #[default]
+    External = 1,
+    /// Ramp at `rate` from `start_time` to `amplitude`, then hold (ISO 7401 step steer).
+    Step = 2,
+    /// Steady ramp `rate (t - start_time)` (ISO 4138 slowly increasing steer, steady-state handling).
+    Ramp = 3,
+    /// Exponential rise `amplitude (1 - exp(-(t - t0)/tau))` (truck eq 2.18).
+    JTurn = 4,
+    /// NHTSA fishhook (Forkenbrock 2002): to `amplitude` at `rate`, dwell, to `-amplitude`
+    /// at `rate`, hold `hold_time`, back to zero at `rate`.
+    Fishhook = 5,
+    /// FMVSS 126 sine with dwell: `frequency` sine, dwell `dwell_time` at the second peak.
+    SineWithDwell = 6,
+    /// Sine sweep with frequency rising linearly from `sweep_start_frequency` to
+    /// `sweep_end_frequency` over `sweep_duration`.
+    SineSweep = 7,
+}
+
+/// Parameters of the steering programs (each program uses the ones it names).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SteeringParams {
+    /// Program [`manoeuvre.kind`]. Default External.
+    pub kind: SteeringKind,
+    /// Time the program starts, s [`manoeuvre.startTime`]. Default 1.
+    pub start_time: f64,
+    /// Steering-wheel amplitude, rad, sign = first direction (positive left)
+    /// [`manoeuvre.amplitude`]. Default 1.745 (100 deg).
+    pub amplitude: f64,
+    /// Steering-wheel rate of step, ramp and fishhook, rad/s [`manoeuvre.rate`].
+    /// Default 12.566 (720 deg/s, NHTSA fishhook).
+    pub rate: f64,
+    /// J-turn time constant tau, s (truck eq 2.18) [`manoeuvre.tau`]. Default 0.2.
+    pub tau: f64,
+    /// Fishhook dwell at the first peak, s [`manoeuvre.dwellTime`]; also the sine-with-dwell
+    /// dwell. Default 0.25 (fishhook); FMVSS 126 uses 0.5.
+    pub dwell_time: f64,
+    /// Fishhook: end the dwell early once |roll rate| falls below this value, rad/s; 0 keeps
+    /// the fixed dwell [`manoeuvre.rollRateThreshold`]. Default 0.
+    pub roll_rate_threshold: f64,
+    /// Fishhook hold at the second peak before returning to zero, s [`manoeuvre.holdTime`].
+    /// Default 3.
+    pub hold_time: f64,
+    /// Sine-with-dwell frequency, Hz [`manoeuvre.frequency`]. Default 0.7 (FMVSS 126).
+    pub frequency: f64,
+    /// Sweep start frequency, Hz [`manoeuvre.sweepStartFrequency`]. Default 0.1.
+    pub sweep_start_frequency: f64,
+    /// Sweep end frequency, Hz [`manoeuvre.sweepEndFrequency`]. Default 3.
+    pub sweep_end_frequency: f64,
+    /// Sweep duration, s [`manoeuvre.sweepDuration`]. Default 20.
+    pub sweep_duration: f64,
+}
+
+impl Default for SteeringParams {
+    fn default() -> Self {
+        Self {
+            kind: SteeringKind::External,
+            start_time: 1.0,
+            amplitude: 100.0_f64.to_radians(),
+            rate: 720.0_f64.to_radians(),
+            tau: 0.2,
+            dwell_time: 0.25,
+            roll_rate_threshold: 0.0,
+            hold_time: 3.0,
+            frequency: 0.7,
+            sweep_start_frequency: 0.1,
+            sweep_end_frequency: 3.0,
+            sweep_duration: 20.0,
+        }
+    }
+}
+
+impl SteeringParams {
+    /// One message per unusable parameter, named by its FMI name.
+    pub fn validate(&self) -> Vec<String> {
+        let mut m = Vec::new();
+        let mut pos = |name: &str, v: f64| {
+            if !(v.is_finite() && v > 0.0) {
+                m.push(format!("{name} = {v}: must be finite and > 0"));
+            }
+        };
+        pos("manoeuvre.rate", self.rate);
+        pos("manoeuvre.tau", self.tau);
+        pos("manoeuvre.frequency", self.frequency);
+        pos("manoeuvre.sweepStartFrequency", self.sweep_start_frequency);
+        pos("manoeuvre.sweepEndFrequency", self.sweep_end_frequency);
+        pos("manoeuvre.sweepDuration", self.sweep_duration);
+        for (name, v) in [
+            ("manoeuvre.dwellTime", self.dwell_time),
+            ("manoeuvre.holdTime", self.hold_time),
+            ("manoeuvre.rollRateThreshold", self.roll_rate_threshold),
+            ("manoeuvre.startTime", self.start_time),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                m.push(format!("{name} = {v}: must be finite and >= 0"));
+            }
+        }
+        if !self.amplitude.is_finite() {
+            m.push(format!(
+                "manoeuvre.amplitude = {}: must be finite",
+                self.amplitude
+            ));
+        }
+        m
+    }
+
+    /// Time from the program start at which the steering is complete (the "completion of
+    /// steer" of FMVSS 126), s; `None` for programs that never end.
+    pub fn steer_duration(&self) -> Option<f64> {
+        match self.kind {
+            SteeringKind::SineWithDwell => Some(1.0 / self.frequency + self.dwell_time),
+            SteeringKind::SineSweep => Some(self.sweep_duration),
+            _ => None,
+        }
+    }
+}
+
+/// The state a program keeps between internal steps (only the fishhook's roll-rate dwell
+/// needs one): when its dwell ended, relative to the start.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SteeringState {
+    /// Time after start at which the fishhook dwell ended early (roll-rate criterion).
+    pub dwell_end: Option<f64>,
+}
+
+/// Piecewise-linear move from `from` to `to` at `rate`, starting at `t` = 0.
+fn ramp_to(from: f64, to: f64, rate: f64, t: f64) -> f64 {
+    let span = (to - from).abs() / rate;
+    if t >= span {
+        to
+    } else {
+        from + (to - from) * (t / span)
+    }
+}
+
+impl SteeringParams {
+    /// Steering-wheel angle of the program at time `t` (rad). `roll_rate` (rad/s) feeds the
+    /// fishhook's roll-rate dwell; `state` remembers when that dwell ended.
+    pub fn angle(&self, t: f64, roll_rate: f64, state: &mut SteeringState) -> f64 {
+        let tau = t - self.start_time;
+        if tau < 0.0 {
+            return 0.0;
+        }
+        let a = self.amplitude;
+        match self.kind {
+            SteeringKind::External => 0.0,
+            SteeringKind::Step => ramp_to(0.0, a, self.rate, tau),
+            SteeringKind::Ramp => self.rate * tau * a.signum(),
+            SteeringKind::JTurn => a * (1.0 - (-tau / self.tau).exp()),
+            SteeringKind::Fishhook => self.fishhook(tau, roll_rate, state),
+            SteeringKind::SineWithDwell => self.sine_with_dwell(tau),
+            SteeringKind::SineSweep => {
+                if tau >= self.sweep_duration {
+                    return 0.0;
+                }
+                // Phase of a linear chirp: 2 pi (f0 tau + (f1 - f0) tau^2 / (2 T)).
+                let k =
+                    (self.sweep_end_frequency - self.sweep_start_frequency) / self.sweep_duration;
+                a * (2.0 * PI * (self.sweep_start_frequency * tau + 0.5 * k * tau * tau)).sin()
+            }
+        }
+    }
+
+    fn fishhook(&self, tau: f64, roll_rate: f64, state: &mut SteeringState) -> f64 {
+        let a = self.amplitude;
+        let t_up = a.abs() / self.rate;
+        // Dwell: fixed, or until |roll rate| falls below the threshold (NHTSA roll-rate
+        // feedback fishhook), but never longer than the fixed dwell.
+        let mut t_dwell_end = t_up + self.dwell_time;
+        if self.roll_rate_threshold > 0.0 {
+            if let Some(end) = state.dwell_end {
+                t_dwell_end = end;
+            } else if tau > t_up && tau < t_dwell_end && roll_rate.abs() < self.roll_rate_threshold
+            {
+                state.dwell_end = Some(tau);
+                t_dwell_end = tau;
+            }
+        }
+        if tau < t_up {
+            return ramp_to(0.0, a, self.rate, tau);
+        }
+        if tau < t_dwell_end {
+            return a;
+        }
+        let t_down = 2.0 * a.abs() / self.rate;
+        if tau < t_dwell_end + t_down + self.hold_time {
+            return ramp_to(a, -a, self.rate, tau - t_dwell_end);
+        }
+        ramp_to(
+            -a,
+            0.0,
+            self.rate,
+            tau - t_dwell_end - t_down - self.hold_time,
+        )
+    }
+
+    /// FMVSS 126: `A sin(2 pi f t)` up to the second peak (3/4 period), hold `-A` for the
+    /// dwell, then the last quarter period back to zero.
+    fn sine_with_dwell(&self, tau: f64) -> f64 {
+        let a = self.amplitude;
+        let period = 1.0 / self.frequency;
+        let w = 2.0 * PI * self.frequency;
+        let t_peak2 = 0.75 * period;
+        if tau < t_peak2 {
+            a * (w * tau).sin()
+        } else if tau < t_peak2 + self.dwell_time {
+            -a
+        } else if tau < period + self.dwell_time {
+            a * (w * (tau - self.dwell_time)).sin()
+        } else {
+            0.0
+        }
+    }
+}

@@ -1,0 +1,186 @@
+//! Monitors on synthetic signals with known answers, and the speed controller on a
+//! point-mass plant with drag.
+
+use manoeuvre::monitor::{Sample, LTR_WARNING};
+use manoeuvre::{Mechanism, Monitors, SpeedMode, SpeedParams, SpeedPlant, SpeedState, SwdTiming};
+
+fn run(ltr: impl Fn(f64) -> f64, eta: impl Fn(f64) -> f64, h: f64) -> Monitors {
+    let mut m = Monitors::default();
+    for k in 0..=((5.0 / h) as usize) {
+        let t = k as f64 * h;
+        m.update(
+            &Sample {
+                t,
+                ltr: [ltr(t), 0.5 * ltr(t)],
+                eta_max: eta(t),
+                ..Default::default()
+            },
+            None,
+        );
+    }
+    m
+}
+
+#[test]
+fn crossing_times_are_interpolated_inside_the_step() {
+    // LTR rises linearly 0.4/s: passes 0.8 at 2.0 s and 1.0 at 2.5 s whatever the step.
+    for h in [1e-3, 7e-3, 0.1] {
+        let m = run(|t| 0.4 * t, |_| 0.3, h);
+        assert!(
+            (m.t_ltr_warning - 2.0).abs() < 1e-9,
+            "h {h}: {}",
+            m.t_ltr_warning
+        );
+        assert!((m.t_ltr_lift - 2.5).abs() < 1e-9, "h {h}: {}", m.t_ltr_lift);
+        assert_eq!(m.t_eta_saturation, -1.0);
+        let t_end = (5.0 / h).floor() * h;
+        assert!(
+            (m.max_abs_ltr[0] - 0.4 * t_end).abs() < 1e-12
+                && (m.max_abs_ltr[1] - 0.2 * t_end).abs() < 1e-12
+        );
+        assert_eq!(m.mechanism(), Mechanism::WheelLiftOff);
+    }
+}
+
+#[test]
+fn mechanism_follows_the_first_threshold_crossed() {
+    let stable = run(|t| 0.1 * t, |t| 0.1 * t, 1e-3);
+    assert_eq!(stable.mechanism(), Mechanism::Stable);
+    let warning = run(|t| (0.18 * t).min(0.9), |_| 0.5, 1e-3);
+    assert_eq!(warning.mechanism(), Mechanism::RolloverWarning);
+    let slip = run(|_| 0.3, |t| (0.5 * t).min(1.0), 1e-3);
+    assert_eq!(slip.mechanism(), Mechanism::SideSlip);
+    // Saturation first, then LTR passes 0.8 without lift-off: still side-slip.
+    let slip_first = run(|t| (0.17 * t).min(0.85), |t| (t).min(1.0), 1e-3);
+    assert!(slip_first.t_eta_saturation < slip_first.t_ltr_warning);
+    assert_eq!(slip_first.mechanism(), Mechanism::SideSlip);
+    let combined = run(|t| (0.4 * t).min(1.0), |t| (0.3 * t).min(1.0), 1e-3);
+    assert_eq!(combined.mechanism(), Mechanism::Combined);
+    assert!(LTR_WARNING == 0.8);
+}
+
+#[test]
+fn two_wheel_lift_off_needs_both_wheels_of_one_side_at_5_cm() {
+    let mut m = Monitors::default();
+    m.update(
+        &Sample {
+            t: 0.0,
+            gap: [0.06, 0.0, 0.04, 0.0],
+            ..Default::default()
+        },
+        None,
+    );
+    assert!(!m.two_wheel_lift_off);
+    m.update(
+        &Sample {
+            t: 0.1,
+            gap: [0.06, 0.06, 0.0, 0.0],
+            ..Default::default()
+        },
+        None,
+    );
+    assert!(
+        !m.two_wheel_lift_off,
+        "diagonal or one axle is not two-wheel lift-off"
+    );
+    m.update(
+        &Sample {
+            t: 0.2,
+            gap: [0.0, 0.05, 0.0, 0.07],
+            ..Default::default()
+        },
+        None,
+    );
+    assert!(m.two_wheel_lift_off);
+    assert_eq!(m.t_two_wheel_lift_off, 0.2);
+}
+
+#[test]
+fn sine_with_dwell_criteria_from_a_known_yaw_rate() {
+    // Yaw rate after the reversal: -0.5 rad/s peak, decaying exponentially after completion.
+    let w = SwdTiming {
+        start: 1.0,
+        completion: 1.0 + 1.0 / 0.7 + 0.5,
+        reversal: 1.0 + 0.5 / 0.7,
+        sign: 1.0,
+    };
+    let yaw = |t: f64| {
+        if t < w.reversal {
+            0.2
+        } else if t < w.completion {
+            -0.5
+        } else {
+            -0.5 * (-(t - w.completion) / 0.8).exp()
+        }
+    };
+    // Lateral position: y = 0.9 (t - start)^2 along the initial heading 0.
+    let mut m = Monitors::default();
+    for k in 0..6000 {
+        let t = k as f64 * 1e-3;
+        let y = if t > 1.0 {
+            0.9 * (t - 1.0).powi(2)
+        } else {
+            0.0
+        };
+        m.update(
+            &Sample {
+                t,
+                yaw_rate: yaw(t),
+                x: 20.0 * t,
+                y,
+                ..Default::default()
+            },
+            Some(&w),
+        );
+    }
+    assert!((m.swd.peak_yaw_rate - 0.5).abs() < 1e-12);
+    assert!(
+        (m.swd.ratio_1000() - (-1.0f64 / 0.8).exp()).abs() < 1e-4,
+        "{}",
+        m.swd.ratio_1000()
+    );
+    assert!(
+        (m.swd.ratio_1750() - (-1.75f64 / 0.8).exp()).abs() < 1e-4,
+        "{}",
+        m.swd.ratio_1750()
+    );
+    let lat = m.swd.lateral_displacement.expect("lateral displacement");
+    assert!((lat - 0.9 * 1.07f64.powi(2)).abs() < 2e-3, "{lat}");
+}
+
+#[test]
+fn speed_controller_holds_speed_against_drag() {
+    let p = SpeedParams {
+        mode: SpeedMode::Hold,
+        ..Default::default()
+    };
+    let plant = SpeedPlant {
+        mass: 1500.0,
+        radius: [0.3, 0.3],
+        front_load_share: 0.55,
+    };
+    let mut st = SpeedState::default();
+    let (mut u, h, target) = (20.0f64, 1e-3, 22.22);
+    for k in 0..20_000 {
+        let t = k as f64 * h;
+        let (drive, brake) = p.torques(t, h, u, target, 1.0, &plant, &mut st);
+        let force: f64 = drive.iter().sum::<f64>() / 0.3 - brake.iter().sum::<f64>() / 0.3;
+        let drag = 0.5 * 1.2 * 0.3 * 2.2 * u * u + 0.012 * 1500.0 * 9.81;
+        u += h * (force - drag) / 1500.0;
+    }
+    assert!((u - target).abs() < 0.5 / 3.6, "{u}");
+    let release = SpeedParams {
+        mode: SpeedMode::ReleaseAtStart,
+        ..Default::default()
+    };
+    assert_ne!(
+        release
+            .torques(0.5, h, 20.0, 22.0, 1.0, &plant, &mut SpeedState::default())
+            .0,
+        [0.0; 4]
+    );
+    assert_eq!(
+        release.torques(1.5, h, 20.0, 22.0, 1.0, &plant, &mut SpeedState::default()),
+        ([0.0; 4], [0.0; 4])
+    );
+}
