@@ -183,7 +183,7 @@ fn estimated_gd_n0(track: &IsoTrack, band: (f64, f64)) -> f64 {
         let h: Vec<f64> = (0..seg)
             .map(|i| track.height(((s * seg / 2) + i) as f64 * ds, 0.0).0 * window[i])
             .collect();
-        for k in k0..=k1 {
+        for (k, p) in psd.iter_mut().enumerate().skip(k0) {
             let w = 2.0 * PI * k as f64 / seg as f64;
             let (mut re, mut im) = (0.0, 0.0);
             for (i, x) in h.iter().enumerate() {
@@ -192,12 +192,12 @@ fn estimated_gd_n0(track: &IsoTrack, band: (f64, f64)) -> f64 {
                 im -= x * sn;
             }
             // One-sided PSD, m^3.
-            psd[k] += 2.0 * ds * (re * re + im * im) / (seg as f64 * wpow) / nseg as f64;
+            *p += 2.0 * ds * (re * re + im * im) / (seg as f64 * wpow) / nseg as f64;
         }
     }
-    for k in k0..=k1 {
+    for (k, p) in psd.iter().enumerate().skip(k0) {
         let n = k as f64 * df;
-        sum_ratio += psd[k] / (ISO_N0 / n).powi(2);
+        sum_ratio += p / (ISO_N0 / n).powi(2);
         count += 1.0;
     }
     sum_ratio / count
