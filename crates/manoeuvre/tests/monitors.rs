@@ -56,7 +56,7 @@ fn mechanism_follows_the_first_threshold_crossed() {
     assert_eq!(slip_first.mechanism(), Mechanism::SideSlip);
     let combined = run(|t| (0.4 * t).min(1.0), |t| (0.3 * t).min(1.0), 1e-3);
     assert_eq!(combined.mechanism(), Mechanism::Combined);
-    assert!(LTR_WARNING == 0.8);
+    const { assert!(LTR_WARNING == 0.8) };
 }
 
 #[test]
