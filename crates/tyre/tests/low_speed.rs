@@ -2,7 +2,7 @@
 //! relaxation-length tyre, integrated with RK4. With the low-speed damping it settles and
 //! stays put; without it, it rings on the tread spring for ever.
 
-use tyre::{ForceLaw, LowSpeed, RollingResistance, TyreInput, TyreParams};
+use tyre::{ForceLaw, LawKind, LowSpeed, RollingResistance, TyreInput, TyreParams};
 
 const M: f64 = 400.0;
 const J: f64 = 1.0;
@@ -63,25 +63,34 @@ fn run(p: &TyreParams, s0: State, slope: f64, wheel_held: bool, t_end: f64) -> (
 
 #[test]
 fn parked_on_a_5_deg_slope_with_brakes_on_settles_without_creep() {
-    let p = TyreParams::default();
-    let slope = 5f64.to_radians();
-    // Released onto the slope with a lateral nudge.
-    let (s2, _) = run(&p, [0.0, 0.0, 0.05, 0.0, 0.0, 0.0], slope, true, 2.0);
-    let (s4, late) = run(&p, [0.0, 0.0, 0.05, 0.0, 0.0, 0.0], slope, true, 4.0);
-    assert!(late < 1e-6, "still moving: {late} m/s");
-    assert!((s4[0] - s2[0]).abs() < 1e-7, "creep {} m", s4[0] - s2[0]);
-    // The tread holds m g sin(5 deg) = 342 N at a deflection sigma k of a fraction of a mm.
-    let (kappa, _) = p.slips(s4[4], s4[5], s4[1], s4[2], 0.0);
-    let fx = p
-        .forces(&TyreInput {
-            fz: FZ,
-            kappa,
-            mu_scale: 1.0,
+    for law in [LawKind::MagicFormula, LawKind::Burckhardt, LawKind::Linear] {
+        let p = TyreParams {
+            law,
             ..Default::default()
-        })
-        .fx;
-    assert!((fx - M * G * slope.sin()).abs() < 1e-3, "F_x {fx}");
-    assert!(s4[0].abs() < 1e-3 && s4[0] < 0.0);
+        };
+        let slope = 5f64.to_radians();
+        // Released onto the slope with a lateral nudge.
+        let s0 = [0.0, 0.0, 0.05, 0.0, 0.0, 0.0];
+        let (s2, _) = run(&p, s0, slope, true, 2.0);
+        let (s4, late) = run(&p, s0, slope, true, 4.0);
+        assert!(late < 1e-6, "{law:?} still moving: {late} m/s");
+        assert!(
+            (s4[0] - s2[0]).abs() < 1e-7,
+            "{law:?} creep {} m",
+            s4[0] - s2[0]
+        );
+        // The tread holds m g sin(5 deg) = 342 N at a deflection sigma k of a fraction of a mm.
+        let (kappa, _) = p.slips(s4[4], s4[5], s4[1], s4[2], 0.0);
+        let fx = p
+            .forces(&TyreInput {
+                fz: FZ,
+                kappa,
+                ..Default::default()
+            })
+            .fx;
+        assert!((fx - M * G * slope.sin()).abs() < 1e-3, "{law:?} F_x {fx}");
+        assert!(s4[0].abs() < 1e-3 && s4[0] < 0.0);
+    }
 }
 
 #[test]
