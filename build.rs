@@ -10,8 +10,25 @@ fn main() {
     );
     let out =
         PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR")).join("Chassis.h");
-    for f in ["build.rs", "cbindgen.toml", "src/fmi2_exports.rs"] {
+    for f in [
+        "build.rs",
+        "cbindgen.toml",
+        "src/fmi2_exports.rs",
+        "src/lib.rs",
+    ] {
         println!("cargo:rerun-if-changed={f}");
+    }
+    // Without `mod fmi2_exports;` the library exports no FMI symbol: say so at build time,
+    // and let tests/ffi_chassis.rs fail with that message instead of a link error.
+    println!("cargo::rustc-check-cfg=cfg(chassis_exports)");
+    let lib = std::fs::read_to_string(root.join("src/lib.rs")).unwrap_or_default();
+    if lib
+        .lines()
+        .any(|l| l.trim() == "mod fmi2_exports;" || l.trim() == "pub mod fmi2_exports;")
+    {
+        println!("cargo::rustc-cfg=chassis_exports");
+    } else {
+        println!("cargo::warning=src/lib.rs does not declare `mod fmi2_exports;`: the FMU exports no FMI function");
     }
     let config =
         cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml is valid");
