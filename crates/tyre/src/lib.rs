@@ -4,8 +4,9 @@
 //! - x along the wheel heading in the ground plane, y to the left, z up.
 //! - Slip ratio `kappa = (omega R_e - v_x) / |v_x|`: positive when driving, -1 when locked.
 //! - Slip angle `alpha = atan(-v_y / |v_x|)` with `v_y` the lateral velocity of the contact
-//!   patch: this is the ISO-axes convention of Pacejka (2012, sec 1.2) and of MF `.tir`
-//!   files, in which a positive slip angle gives a positive lateral force `F_y`.
+//!   patch: this is the ISO-axes convention of Pacejka (2012, sec 1.2), in which a positive
+//!   slip angle gives a positive lateral force `F_y`. `.tir` files written for the opposite
+//!   slip-angle sign (`PKY1 < 0`) need their lateral signs flipped (docs/tyre.md).
 //! - `F_x`, `F_y` act on the tyre from the road along wheel x and y; `M_z` about z.
 //!
 //! The transient (lagged) slips are states of the vehicle model; the laws here turn them
