@@ -7,7 +7,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 use crate::description::guid;
-use crate::instance::{mask, Instance, SetValue, State};
+use crate::instance::{mask, Core, Instance, SetValue, State};
 use crate::log::{CallbackSink, LogSink, Logger};
 use crate::model::{InstantiateContext, Model};
 use crate::state::{self, Snapshot};
@@ -124,7 +124,8 @@ pub fn instantiate_with_sink<M: Model>(
     sink: Box<dyn LogSink>,
     logging_on: bool,
 ) -> fmi2Component {
-    let mut sink = sink;
+    // The sink stays here until the instance exists, so a panic in `M::new` can be reported.
+    let mut slot = Some(sink);
     let result = catch_unwind(AssertUnwindSafe(|| {
         let name = instance_name.unwrap_or("");
         let expected = guid::<M>();
@@ -141,8 +142,10 @@ pub fn instantiate_with_sink<M: Model>(
             None
         };
         if let Some(message) = refusal {
-            sink.log(name, fmi2Error, crate::log::LOG_STATUS_ERROR, &message);
-            return Err(sink);
+            if let Some(sink) = slot.as_mut() {
+                sink.log(name, fmi2Error, crate::log::LOG_STATUS_ERROR, &message);
+            }
+            return null_mut();
         }
         let (resource_dir, warning) = match resource_location.map(resource_dir_from_uri) {
             Some(Ok(dir)) => (Some(dir), None),
@@ -153,7 +156,11 @@ pub fn instantiate_with_sink<M: Model>(
             instance_name: name.to_owned(),
             resource_dir,
         };
-        let mut inst = Instance::<M>::new(ctx, expected, sink, logging_on);
+        let core = Core::<M>::fresh(&ctx);
+        let Some(sink) = slot.take() else {
+            return null_mut();
+        };
+        let mut inst = Instance::<M>::from_parts(ctx, expected, core, sink, logging_on);
         if let Some(w) = warning {
             // Delivered whatever the debug settings: the model may miss its resources.
             inst.logger.always(
@@ -161,17 +168,22 @@ pub fn instantiate_with_sink<M: Model>(
                 &format!("fmi2Instantiate: {w}; resources unavailable"),
             );
         }
-        Ok(Box::into_raw(Box::new(inst)).cast())
+        Box::into_raw(Box::new(inst)).cast()
     }));
-    match result {
-        Ok(Ok(c)) => c,
-        Ok(Err(_)) => null_mut(),
-        Err(payload) => {
-            // The sink moved into the closure; the panic message goes to stderr via the hook.
-            let _ = panic_text(&*payload);
-            null_mut()
+    result.unwrap_or_else(|payload| {
+        if let Some(sink) = slot.as_mut() {
+            let message = format!("fmi2Instantiate: panic: {}", panic_text(&*payload));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                sink.log(
+                    instance_name.unwrap_or(""),
+                    fmi2Fatal,
+                    crate::log::LOG_STATUS_FATAL,
+                    &message,
+                )
+            }));
         }
-    }
+        null_mut()
+    })
 }
 
 /// # Safety

@@ -345,7 +345,8 @@ fn is_identifier(s: &str) -> bool {
     }
 }
 
-/// A B-name (nondigit {digit | nondigit}) or a Q-name ('...' with escapes); returns the end.
+/// A B-name (nondigit {digit | nondigit}) or a Q-name ('...' of fmpy's Q-chars and escapes);
+/// returns the end.
 fn name_part(b: &[u8], mut k: usize) -> Option<usize> {
     let nondigit = |c: u8| c == b'_' || c.is_ascii_alphabetic();
     match *b.get(k)? {
@@ -375,8 +376,12 @@ fn name_part(b: &[u8], mut k: usize) -> Option<usize> {
                         }
                         k += 2;
                     }
-                    c if c < 0x20 => return None,
-                    _ => k += 1,
+                    c if c.is_ascii_alphanumeric()
+                        || b"_!#$%&()*+,-./:;<>=?@[]^{}|~ ".contains(&c) =>
+                    {
+                        k += 1
+                    }
+                    _ => return None,
                 }
             }
         }

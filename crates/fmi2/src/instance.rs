@@ -67,7 +67,8 @@ pub struct Core<M> {
 }
 
 impl<M: Model> Core<M> {
-    fn fresh(ctx: &InstantiateContext) -> Self {
+    /// A freshly created model in Instantiated.
+    pub fn fresh(ctx: &InstantiateContext) -> Self {
         let model = M::new(ctx);
         let t = model.time();
         Core {
@@ -145,6 +146,18 @@ impl<M: Model> Instance<M> {
         sink: Box<dyn LogSink>,
         logging_on: bool,
     ) -> Self {
+        let core = Core::fresh(&ctx);
+        Self::from_parts(ctx, guid, core, sink, logging_on)
+    }
+
+    /// An instance around an already created model core.
+    pub fn from_parts(
+        ctx: InstantiateContext,
+        guid: String,
+        core: Core<M>,
+        sink: Box<dyn LogSink>,
+        logging_on: bool,
+    ) -> Self {
         let mut lookup: Vec<(u32, usize)> = M::variables()
             .iter()
             .enumerate()
@@ -157,7 +170,7 @@ impl<M: Model> Instance<M> {
                 sink,
                 filter: Filter::new::<M>(logging_on),
             },
-            core: Core::fresh(&ctx),
+            core,
             ctx,
             guid,
             lookup,
@@ -220,13 +233,24 @@ impl<M: Model> Instance<M> {
         stop_time: Option<f64>,
     ) -> fmi2Status {
         const F: &str = "fmi2SetupExperiment";
-        if !start_time.is_finite() || tolerance.is_some_and(|t| !t.is_finite() || t <= 0.0) {
+        if !start_time.is_finite() {
             return self.fail(
                 F,
                 fmi2Error,
-                &format!("bad tolerance {tolerance:?} or start time {start_time}"),
+                &format!("start time {start_time} is not finite"),
             );
         }
+        // Some importers flag a tolerance of 0 as defined; treat it as not given.
+        let tolerance = match tolerance {
+            Some(t) if !(t.is_finite() && t > 0.0) => {
+                self.logger.glue(
+                    fmi2Warning,
+                    &format!("{F}: tolerance {t} ignored (not positive)"),
+                );
+                None
+            }
+            t => t,
+        };
         if let Some(stop) = stop_time {
             if !stop.is_finite() || stop < start_time {
                 return self.fail(

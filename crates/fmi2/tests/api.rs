@@ -822,3 +822,40 @@ fn instances_are_independent() {
     c.step(0.0, 1.0);
     assert_eq!(b.real(VR_X).to_bits(), c.real(VR_X).to_bits());
 }
+
+#[test]
+fn panic_in_model_creation_gives_null_and_a_fatal_line() {
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let (c, log) = instantiate(
+        Some("panic in new"),
+        fmi2Type::fmi2CoSimulation,
+        Some(&fmi2::guid::<Toy>()),
+    );
+    std::panic::set_hook(hook);
+    assert!(c.is_null());
+    let records = log.records();
+    assert!(
+        records.iter().any(|r| r.status == fmi2Fatal
+            && r.message == "fmi2Instantiate: panic: toy refuses to be created"),
+        "{records:?}"
+    );
+}
+
+#[test]
+fn a_zero_tolerance_flagged_as_defined_is_ignored_with_a_warning() {
+    let i = Inst::new();
+    unsafe {
+        assert_eq!(
+            api::fmi2SetupExperiment::<Toy>(i.c, fmi2True, 0.0, 0.0, fmi2False, 0.0),
+            fmi2OK
+        )
+    };
+    i.expect_log(fmi2Warning, "fmi2SetupExperiment: tolerance 0 ignored");
+    unsafe {
+        assert_eq!(
+            api::fmi2SetupExperiment::<Toy>(i.c, fmi2False, 0.0, f64::NAN, fmi2False, 0.0),
+            fmi2Error
+        )
+    };
+}

@@ -194,7 +194,7 @@ fn structured_names() {
     }
     for bad in [
         "", "1a", "a.", ".a", "a..b", "a b", "a[", "a[]", "a[x]", "der(1)", "tyre-fl", "''",
-        "a.'b", "körper",
+        "a.'b", "körper", "'é'", "'a\"b'", "'a`b'",
     ] {
         assert!(!is_structured_name(bad), "{bad}");
     }

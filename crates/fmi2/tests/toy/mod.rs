@@ -389,6 +389,9 @@ impl Model for Toy {
         }
     }
     fn new(ctx: &InstantiateContext) -> Self {
+        if ctx.instance_name == "panic in new" {
+            panic!("toy refuses to be created");
+        }
         let mut toy = Toy {
             time: 0.0,
             mass: 1.0,
