@@ -6,7 +6,7 @@
 //! - `units`: unit definitions used by the table.
 //! - `fmi2_exports`: the exported C API, one line per function into the generic layer.
 
-// mod fmi2_exports; (added when the exports land)
+mod fmi2_exports;
 mod model;
 mod units;
 mod variables;

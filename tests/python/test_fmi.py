@@ -33,8 +33,8 @@ def test_model_description_basics(md, variables):
 def test_simulate_with_defaults(fmu_path, md):
     res = simulate_fmu(fmu_path)
     de = md.defaultExperiment
-    assert res["time"][0] == pytest.approx(de.startTime)
-    assert res["time"][-1] == pytest.approx(de.stopTime)
+    assert res["time"][0] == pytest.approx(float(de.startTime))
+    assert res["time"][-1] == pytest.approx(float(de.stopTime))
     for name in res.dtype.names:
         assert np.all(np.isfinite(res[name])), name
 
