@@ -10,10 +10,13 @@
 // read better than zipped iterators there. `!(x > 0.0)` is meant: it also rejects NaN.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod derived;
 pub mod elements;
+pub mod estimate;
 pub mod io;
 pub mod model;
 pub mod params;
+pub mod presets;
 pub mod solver;
 
 use serde::{Deserialize, Serialize};
