@@ -48,9 +48,6 @@ pub mod idx {
     pub const AIR_V: usize = 36;
 }
 
-/// Smallest spin speed scale of the rolling-resistance sign (tanh), rad/s.
-const RR_OMEGA: f64 = 0.5;
-
 /// Quantities fixed at initialisation.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct Derived {
@@ -335,22 +332,15 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         inp.rear_steer_angle,
         inp.rear_steer_angle,
     ];
-    let fade = p.contact.fade_speed;
     for i in 0..4 {
         let k = corner_axle(i);
         let (s, c) = geom[i].sin_cos();
         let vxw = c * vpx[i] + s * vpy[i];
         let vyw = -s * vpx[i] + c * vpy[i];
         let re = p.wheel[k].rolling_radius;
-        // Low-speed contact damping (fades out by `fade_speed`).
-        let w = if vxw.abs() < fade {
-            (1.0 - vxw.abs() / fade).powi(2)
-        } else {
-            0.0
-        };
-        let kd = w / p.contact.damping_speed;
-        let kappa = x[KAPPA + i] + kd * (x[OMEGA + i] * re - vxw);
-        let alpha = (x[ALPHA + i] - kd * vyw).atan();
+        // Slips for the law: lagged states plus the tyre crate's low-speed damping.
+        let (kappa, alpha) =
+            p.tyre[k].slips(x[KAPPA + i], x[ALPHA + i], vxw, vyw, x[OMEGA + i] * re);
         let gamma = match p.susp[k].kind {
             SuspensionKind::Independent => -p.susp[k].camber_roll_coeff * x[ROLL],
             SuspensionKind::SolidAxle => -x[ZU + 2 * k + 1],
@@ -527,7 +517,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         let wp = &p.wheel[k];
         let om_w = x[OMEGA + i];
         let re = wp.rolling_radius;
-        let m_rr = wp.rolling_resistance * fz[i] * re * (om_w / RR_OMEGA).tanh();
+        let m_rr = p.tyre[k].rolling.moment(fz[i], om_w, re);
         let t_other = inp.drive_torque[i] - e.fx[i] * re - m_rr;
         // Regularised Coulomb brake: the torque that stops the wheel in `tau`, saturated.
         let tb = inp.brake_torque[i].max(0.0);
@@ -536,9 +526,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         let (s, c) = delta[i].sin_cos();
         let vxw = c * vpx[i] + s * vpy[i];
         let vyw = -s * vpx[i] + c * vpy[i];
-        let (dk, da) = p.tyre[k]
-            .relaxation
-            .rates(x[KAPPA + i], x[ALPHA + i], vxw, vyw, om_w * re);
+        let (dk, da) = p.tyre[k].slip_rates(x[KAPPA + i], x[ALPHA + i], vxw, vyw, om_w * re);
         dx[KAPPA + i] = dk;
         dx[ALPHA + i] = da;
         // Kingpin moment: aligning moment plus the lateral force on the mechanical trail.

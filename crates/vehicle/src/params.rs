@@ -291,9 +291,6 @@ pub struct WheelParams {
     /// Unloaded tyre radius (wheel-centre height at zero tyre deflection), m
     /// [`wheel.<axle>.unloadedRadius`]. Default 0.31.
     pub unloaded_radius: f64,
-    /// Rolling-resistance coefficient `f_r` (moment `f_r F_z R_e`), - [`wheel.<axle>.rollingResistance`].
-    /// Default 0.012.
-    pub rolling_resistance: f64,
 }
 
 impl Default for WheelParams {
@@ -302,7 +299,6 @@ impl Default for WheelParams {
             inertia: 1.0,
             rolling_radius: 0.30,
             unloaded_radius: 0.31,
-            rolling_resistance: 0.012,
         }
     }
 }
@@ -370,30 +366,6 @@ impl Default for AeroParams {
             side_coefficient: 1.0,
             cp_height: 0.5,
             cp_forward: 0.2,
-        }
-    }
-}
-
-/// Tyre contact at very low speed, where the relaxation equations alone leave the contact an
-/// undamped spring (Pacejka 2012 sec 8.6 adds damping there). Assumed values.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct ContactParams {
-    /// Slip velocity that adds one unit of slip at standstill, m/s: the slip given to the
-    /// law is `s + w v_slip / v_d` (a contact damper of `C / v_d` for slip stiffness `C`)
-    /// [`contact.dampingSpeed`]. Default 5.0: damping ratio about 0.5-0.7 of the contact
-    /// springs of the default car, while the wheel-spin mode it stiffens stays within the
-    /// stability region of RK4 at 1 ms (`C R_e^2 / (J_w v_d) h` below 2.7).
-    pub damping_speed: f64,
-    /// Speed above which that damping has faded out, `w = (1 - |v_x| / v_f)^2`, m/s
-    /// [`contact.fadeSpeed`]. Default 3.0.
-    pub fade_speed: f64,
-}
-
-impl Default for ContactParams {
-    fn default() -> Self {
-        Self {
-            damping_speed: 5.0,
-            fade_speed: 3.0,
         }
     }
 }
@@ -468,7 +440,6 @@ pub struct Params {
     pub wheel: [WheelParams; 2],
     pub steer: SteerParams,
     pub aero: AeroParams,
-    pub contact: ContactParams,
     pub brake: BrakeParams,
     pub solver: SolverParams,
     /// Forward speed at initialisation, m/s [`vehicle.initialSpeed`]. Default 0.
@@ -490,7 +461,6 @@ impl Default for Params {
             wheel: [WheelParams::default(), WheelParams::default()],
             steer: SteerParams::default(),
             aero: AeroParams::default(),
-            contact: ContactParams::default(),
             brake: BrakeParams::default(),
             solver: SolverParams::default(),
             initial_speed: 0.0,
@@ -660,13 +630,17 @@ impl Params {
             c.positive(&format!("wheel.{ax}.inertia"), w.inertia);
             c.positive(&format!("wheel.{ax}.rollingRadius"), w.rolling_radius);
             c.positive(&format!("wheel.{ax}.unloadedRadius"), w.unloaded_radius);
+            let t = &self.tyre[k];
             c.range(
-                &format!("wheel.{ax}.rollingResistance"),
-                w.rolling_resistance,
+                &format!("tyre.{ax}.rolling.coefficient"),
+                t.rolling.coefficient,
                 0.0,
                 0.5,
                 "must lie in [0, 0.5]",
             );
+            c.non_negative(&format!("tyre.{ax}.lowSpeed.cKappa"), t.low_speed.c_kappa);
+            c.non_negative(&format!("tyre.{ax}.lowSpeed.cAlpha"), t.low_speed.c_alpha);
+            c.non_negative(&format!("tyre.{ax}.lowSpeed.vLow"), t.low_speed.v_low);
             let t = &self.tyre[k];
             c.positive(
                 &format!("tyre.{ax}.vertical.stiffness"),
@@ -712,8 +686,6 @@ impl Params {
         c.non_negative("aero.Cy", a.side_coefficient);
         c.finite("aero.cpHeight", a.cp_height);
         c.finite("aero.cpForward", a.cp_forward);
-        c.positive("contact.dampingSpeed", self.contact.damping_speed);
-        c.positive("contact.fadeSpeed", self.contact.fade_speed);
         c.range(
             "brake.holdTimeConstant",
             self.brake.hold_time_constant,

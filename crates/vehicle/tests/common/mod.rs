@@ -9,8 +9,8 @@ pub fn clean_params() -> Params {
     p.aero.drag_coefficient = 0.0;
     p.aero.lift_front = 0.0;
     p.aero.lift_rear = 0.0;
-    for w in &mut p.wheel {
-        w.rolling_resistance = 0.0;
+    for t in &mut p.tyre {
+        t.rolling.coefficient = 0.0;
     }
     p
 }
