@@ -777,7 +777,7 @@ mod exported {
 
     #[test]
     fn many_instantiate_free_cycles() {
-        for _ in 0..200 {
+        for _ in 0..1000 {
             let f = Fmu::initialised();
             assert!(f.step(0.0, 0.01) <= fmi2Warning);
         }

@@ -1,0 +1,75 @@
+//! 1,000 instantiate / initialise / step / state / free cycles leave no memory behind:
+//! a counting allocator (this test binary only) sees the live bytes return to where they were.
+
+mod toy;
+
+use fmi2::api;
+use fmi2::types::*;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::ptr::null_mut;
+use std::sync::atomic::{AtomicIsize, Ordering};
+use toy::*;
+
+struct Counting;
+static LIVE: AtomicIsize = AtomicIsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        LIVE.fetch_add(layout.size() as isize, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        LIVE.fetch_sub(layout.size() as isize, Ordering::SeqCst);
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+fn cycle() {
+    let i = Inst::initialised();
+    assert_eq!(i.step(0.0, 0.1), fmi2OK);
+    let _ = i.get_string(VR_LABEL);
+    let mut s = null_mut();
+    unsafe {
+        assert_eq!(api::fmi2GetFMUstate::<Toy>(i.c, &mut s), fmi2OK);
+        let mut size = 0;
+        assert_eq!(
+            api::fmi2SerializedFMUstateSize::<Toy>(i.c, s, &mut size),
+            fmi2OK
+        );
+        let mut bytes = vec![0 as fmi2Byte; size];
+        assert_eq!(
+            api::fmi2SerializeFMUstate::<Toy>(i.c, s, bytes.as_mut_ptr(), size),
+            fmi2OK
+        );
+        let mut t = null_mut();
+        assert_eq!(
+            api::fmi2DeSerializeFMUstate::<Toy>(i.c, bytes.as_ptr(), size, &mut t),
+            fmi2OK
+        );
+        assert_eq!(api::fmi2SetFMUstate::<Toy>(i.c, t), fmi2OK);
+        assert_eq!(api::fmi2FreeFMUstate::<Toy>(i.c, &mut s), fmi2OK);
+        assert_eq!(api::fmi2FreeFMUstate::<Toy>(i.c, &mut t), fmi2OK);
+    }
+    // An error path too.
+    assert_eq!(i.step(5.0, 0.1), fmi2Error);
+    assert_eq!(i.reset(), fmi2OK);
+}
+
+#[test]
+fn a_thousand_cycles_leave_no_memory_behind() {
+    cycle();
+    let before = LIVE.load(Ordering::SeqCst);
+    for _ in 0..1000 {
+        cycle();
+    }
+    let after = LIVE.load(Ordering::SeqCst);
+    assert_eq!(
+        after,
+        before,
+        "{} bytes leaked over 1000 cycles",
+        after - before
+    );
+}
