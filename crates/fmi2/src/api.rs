@@ -8,7 +8,7 @@
 
 use crate::description::guid;
 use crate::instance::{mask, Core, Instance, SetValue, State};
-use crate::log::{CallbackSink, LogSink, Logger};
+use crate::log::{CallbackSink, LogSink};
 use crate::model::{InstantiateContext, Model};
 use crate::state::{self, Snapshot};
 use crate::types::fmi2Status::*;
@@ -944,13 +944,4 @@ pub unsafe fn fmi2GetStringStatus<M: Model>(
 ) -> fmi2Status {
     // SAFETY: caller contract.
     unsafe { status_getter::<M, fmi2String>(c, "fmi2GetStringStatus", s, value, |_, _| None) }
-}
-
-/// The logger an instance was created with (tests inspect the filter through it).
-///
-/// # Safety
-/// `c` is a live instance of `M`.
-pub unsafe fn logger<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Logger> {
-    // SAFETY: caller contract.
-    unsafe { c.cast::<Instance<M>>().as_mut().map(|i| &mut i.logger) }
 }

@@ -182,7 +182,7 @@ impl<M: Model> Instance<M> {
         self.core.state
     }
 
-    /// Logs "<func>: <message>" with `status` and returns it; fmi2Error and worse also move
+    /// Logs "`func`: `message`" with `status` and returns it; fmi2Error and worse also move
     /// the state machine (Error accepts only reset/terminate/free/status/state functions).
     pub fn fail(&mut self, func: &str, status: fmi2Status, message: &str) -> fmi2Status {
         self.logger.glue(status, &format!("{func}: {message}"));

@@ -9,6 +9,23 @@
 //! - [`description`]: `modelDescription.xml`, GUID, table checks, variable reference page;
 //! - [`instance`]: the state machine and checks in safe Rust;
 //! - [`types`]: the C types with the standard's names.
+//!
+//! # Wrapping a model
+//! 1. Implement [`model::Model`] for the model type; declare every variable in its table.
+//! 2. Copy the workspace's `src/fmi2_exports.rs` into the FMU crate and point its
+//!    `use crate::Chassis as M;` at the model type; it forwards each exported C symbol to
+//!    [`api`]. Copy `build.rs`/`cbindgen.toml` for the C header if wanted.
+//! 3. Write `modelDescription.xml` from [`model_description`]; the GUID in it
+//!    ([`guid`]) is the one `fmi2Instantiate` checks.
+//! 4. In a test, assert [`check_table`] is empty; publish [`reference_markdown`] as the
+//!    variable reference.
+//!
+//! Start values are read from `M::new(&description::start_context())`, which has no
+//! resource folder: a model's start values must not depend on its resources, or the XML
+//! and the binary would disagree.
+//!
+//! Rust tests and Rust hosts can create instances with [`api::instantiate_with_sink`] and a
+//! [`log::MemorySink`] to see every message; the C path uses the importer's logger.
 
 pub mod api;
 pub mod description;
