@@ -605,6 +605,30 @@ mod exported {
     }
 
     #[test]
+    fn a_start_time_other_than_zero() {
+        let f = Fmu::new();
+        unsafe {
+            assert_eq!(
+                fmi2SetupExperiment(f.c, fmi2True, 1e-6, 2.0, fmi2True, 3.0),
+                fmi2OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
+            assert!(fmi2ExitInitializationMode(f.c) <= fmi2Warning);
+        }
+        assert_eq!(f.get(0), (fmi2OK, 2.0));
+        assert_eq!(f.step(0.0, 0.01), fmi2Error);
+        f.expect_log(fmi2Error, "differs from the instance time 2");
+        unsafe { fmi2Reset(f.c) };
+        unsafe {
+            fmi2SetupExperiment(f.c, fmi2False, 0.0, 2.0, fmi2True, 3.0);
+            fmi2EnterInitializationMode(f.c);
+            fmi2ExitInitializationMode(f.c);
+        }
+        f.run(2.0, 0.01, 10);
+        assert!((f.get(0).1 - 2.1).abs() < 1e-9);
+    }
+
+    #[test]
     fn a_run_with_accumulated_time_reports_its_last_successful_time() {
         let f = Fmu::initialised();
         let mut t = 0.0;
