@@ -209,10 +209,12 @@ impl<M: Model> Instance<M> {
     }
 
     fn variable(&self, vr: u32) -> Result<&'static Variable<M>, String> {
-        match self.lookup.binary_search_by_key(&vr, |(v, _)| *v) {
-            Ok(k) => Ok(&M::variables()[self.lookup[k].1]),
-            Err(_) => Err(format!("unknown value reference {vr}")),
-        }
+        let row = match self.lookup.binary_search_by_key(&vr, |(v, _)| *v) {
+            Ok(k) => self.lookup.get(k).map(|(_, row)| *row),
+            Err(_) => None,
+        };
+        row.and_then(|r| M::variables().get(r))
+            .ok_or_else(|| format!("unknown value reference {vr}"))
     }
 
     // ---- debug logging ----
