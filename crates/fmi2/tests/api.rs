@@ -127,8 +127,11 @@ mod c_logger {
     use super::*;
     use std::sync::Mutex;
 
+    /// (instance name, status, category, format, message) of one logger call.
+    pub type Line = (String, fmi2Status, String, String, String);
+
     pub struct Env {
-        pub lines: Mutex<Vec<(String, fmi2Status, String, String, String)>>,
+        pub lines: Mutex<Vec<Line>>,
     }
 
     unsafe extern "C" fn logger(
@@ -660,7 +663,8 @@ fn unsupported_status_kinds_are_discard_with_a_log_line() {
 
 #[test]
 fn unsupported_functions_are_errors_with_a_log_line() {
-    let calls: [(fn(fmi2Component) -> fmi2Status, &str); 4] = [
+    type Call = fn(fmi2Component) -> fmi2Status;
+    let calls: [(Call, &str); 4] = [
         (
             |c| unsafe { api::fmi2CancelStep::<Toy>(c) },
             "fmi2CancelStep: not supported",

@@ -287,7 +287,10 @@ fn row(
 fn real_rw() -> Accessor<Bad> {
     Accessor::Real {
         get: |b| b.0,
-        set: Some(|b, x| Ok(b.0 = x)),
+        set: Some(|b, x| {
+            b.0 = x;
+            Ok(())
+        }),
     }
 }
 
@@ -401,7 +404,10 @@ fn bad_table() -> Vec<Variable<Bad>> {
             Accessor::Enumeration {
                 ty: &UNDECLARED,
                 get: |b| b.1,
-                set: Some(|b, x| Ok(b.1 = x)),
+                set: Some(|b, x| {
+                    b.1 = x;
+                    Ok(())
+                }),
             },
         ),
         row(
@@ -436,7 +442,10 @@ fn bad_table() -> Vec<Variable<Bad>> {
                 None,
                 Accessor::Integer {
                     get: |b| b.1,
-                    set: Some(|b, x| Ok(b.1 = x)),
+                    set: Some(|b, x| {
+                        b.1 = x;
+                        Ok(())
+                    }),
                 },
             )
         },
