@@ -88,9 +88,6 @@ pub struct Derived {
     pub fz_static: [f64; 4],
     /// Static sprung-CG height (for heave), m.
     pub z_static: f64,
-    /// Inverse of the composite mass matrix, blocks (u, w, q) and (v, p, r).
-    pub minv_even: [[f64; 3]; 3],
-    pub minv_odd: [[f64; 3]; 3],
 }
 
 /// Per-evaluation results kept for the outputs.
@@ -132,14 +129,6 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-fn mat3_mul(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
-    [
-        m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-        m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-        m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2],
-    ]
-}
-
 /// Body-to-yaw-frame rotation `A = Ry(theta) Rx(phi)` by its sines and cosines.
 #[derive(Clone, Copy)]
 struct Tilt {
@@ -169,6 +158,14 @@ impl Tilt {
             self.cp * f[1] + self.sp * z,
             -self.sp * f[1] + self.cp * z,
         ]
+    }
+    /// First row of `A`: the yaw-frame X direction in body components.
+    fn row_x(self) -> [f64; 3] {
+        [self.ct, self.st * self.sp, self.st * self.cp]
+    }
+    /// Second row of `A`: the yaw-frame Y direction in body components.
+    fn row_y(self) -> [f64; 3] {
+        [0.0, self.cp, -self.sp]
     }
     /// World height change of a body-fixed offset `p` (third row of `A`).
     fn height(self, p: [f64; 3]) -> f64 {
@@ -373,6 +370,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     let h = p.vehicle.cg_height;
     let l = p.vehicle.wheelbase;
     let mut wr = [Wrench::default(); 4];
+    let mut mass = [[[0.0; 6]; 6]; 4];
     let mut fxy = [[0.0; 2]; 4];
     let mut fjack = [0.0; 4];
     let mut fanti = [0.0; 4];
@@ -394,20 +392,34 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
             [0.0, fyy, fsusp[i] + fanti[i]],
         );
         w.add(&tilt, [d.cx[i], 0.0, d.z_rc[i]], [0.0, 0.0, fjack[i]]);
-        // Unsprung masses ride with the body in x and y: their velocity-dependent
-        // acceleration terms (the constant mass-matrix part is in `minv`).
+        // The unsprung masses ride with the body horizontally (yaw-frame X at wheel-centre
+        // height, Y at roll-centre height) and move freely in world Z: their horizontal
+        // inertia adds `m J^T J` to the mass matrix and `-m J^T (h . c)` to the forces,
+        // `J = [h, p x h]` the map from body velocities to the point's velocity along the
+        // horizontal direction `h` (body components), `c` its velocity-dependent acceleration.
         let m = d.m_u[i];
         let wv = cross(om, vel);
-        let px = [d.cx[i], d.wy[i], d.z_wc[i]];
-        let py = [d.cx[i], d.wy[i], d.z_rc[i]];
-        let cx_ = wv[0] + cross(om, cross(om, px))[0];
-        let cy_ = wv[1] + cross(om, cross(om, py))[1];
-        let (fx_, fy_) = (-m * cx_, -m * cy_);
-        w.f[0] += fx_;
-        w.f[1] += fy_;
-        w.m[0] += -py[2] * fy_;
-        w.m[1] += px[2] * fx_;
-        w.m[2] += py[0] * fy_ - py[1] * fx_;
+        let rows = [
+            (tilt.row_x(), [d.cx[i], d.wy[i], d.z_wc[i]]),
+            (tilt.row_y(), [d.cx[i], d.wy[i], d.z_rc[i]]),
+        ];
+        let mc = &mut mass[i];
+        *mc = [[0.0; 6]; 6];
+        for (h, pt) in rows {
+            let ph = cross(pt, h);
+            let j = [h[0], h[1], h[2], ph[0], ph[1], ph[2]];
+            let oo = cross(om, cross(om, pt));
+            let c = h[0] * (wv[0] + oo[0]) + h[1] * (wv[1] + oo[1]) + h[2] * (wv[2] + oo[2]);
+            for r in 0..6 {
+                for col in 0..6 {
+                    mc[r][col] += m * j[r] * j[col];
+                }
+            }
+            for k in 0..3 {
+                w.f[k] -= m * c * j[k];
+                w.m[k] -= m * c * j[3 + k];
+            }
+        }
     }
     let mut q = wr[0].plus(&wr[1]).plus(&wr[2].plus(&wr[3]));
 
@@ -447,10 +459,31 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         body.m[k] -= gyro[k];
     }
     q = q.plus(&body);
-    let ev = mat3_mul(&d.minv_even, [q.f[0], q.f[2], q.m[1]]);
-    let od = mat3_mul(&d.minv_odd, [q.f[1], q.m[0], q.m[2]]);
-    let (udot, wdot, qdot) = (ev[0], ev[1], ev[2]);
-    let (vdot, pdot, rdot) = (od[0], od[1], od[2]);
+    // Composite mass matrix: sprung body plus the unsprung horizontal inertia (pairwise
+    // sums keep left/right mirror images bit-exact).
+    let mut mm = nalgebra::Matrix6::<f64>::zeros();
+    for r in 0..6 {
+        for c in 0..6 {
+            mm[(r, c)] = (mass[0][r][c] + mass[1][r][c]) + (mass[2][r][c] + mass[3][r][c]);
+        }
+    }
+    for k in 0..3 {
+        mm[(k, k)] += m_s;
+    }
+    mm[(3, 3)] += b.ixx;
+    mm[(4, 4)] += b.iyy;
+    mm[(5, 5)] += b.izz;
+    mm[(3, 5)] -= b.ixz;
+    mm[(5, 3)] -= b.ixz;
+    let rhs6 = nalgebra::Vector6::new(q.f[0], q.f[1], q.f[2], q.m[0], q.m[1], q.m[2]);
+    // Positive definite (validated masses and inertias), so the LU cannot fail; a NaN
+    // state gives NaN rates, which the integrator's check rejects.
+    let acc = mm
+        .lu()
+        .solve(&rhs6)
+        .unwrap_or_else(|| nalgebra::Vector6::repeat(f64::NAN));
+    let (udot, vdot, wdot) = (acc[0], acc[1], acc[2]);
+    let (pdot, qdot, rdot) = (acc[3], acc[4], acc[5]);
     dx[U] = udot;
     dx[V] = vdot;
     dx[W] = wdot;
@@ -498,7 +531,13 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
                 // axle's own lateral inertia (acceleration of its attachment point).
                 let pt = [d.cx[l_], 0.0, d.z_rc[l_]];
                 let alpha_b = [pdot, qdot, rdot];
-                let ay_pt = vdot + wv[1] + cross(alpha_b, pt)[1] + cross(om, cross(om, pt))[1];
+                let acc_pt = [
+                    udot + wv[0] + cross(alpha_b, pt)[0] + cross(om, cross(om, pt))[0],
+                    vdot + wv[1] + cross(alpha_b, pt)[1] + cross(om, cross(om, pt))[1],
+                    wdot + wv[2] + cross(alpha_b, pt)[2] + cross(om, cross(om, pt))[2],
+                ];
+                let hy = tilt.row_y();
+                let ay_pt = hy[0] * acc_pt[0] + hy[1] * acc_pt[1] + hy[2] * acc_pt[2];
                 let fy_tyres = fxy[l_][1] + fxy[r_][1];
                 let f_link = fy_tyres - ma * ay_pt;
                 let re = p.wheel[k].unloaded_radius;
@@ -643,42 +682,6 @@ pub fn initialise(p: &Params, x: &mut [f64]) -> Result<Derived, String> {
         d.zu_ref[i] = rw[k] - d.fz_static[i] / p.tyre[k].vertical.stiffness;
     }
     d.z_static = h_s + dz;
-    // Composite mass matrix: sprung body + unsprung masses riding with it in x and y.
-    let bp = &p.body;
-    let mut me = [[0.0; 3]; 3];
-    let mut mo = [[0.0; 3]; 3];
-    me[0][0] = m_s;
-    me[1][1] = m_s;
-    me[2][2] = bp.iyy;
-    mo[0][0] = m_s;
-    mo[1][1] = bp.ixx;
-    mo[2][2] = bp.izz;
-    mo[1][2] = -bp.ixz;
-    mo[2][1] = -bp.ixz;
-    for i in 0..4 {
-        let mi = m_u[i];
-        let (xi, yi, zx, zy) = (d.cx[i], d.wy[i], d.z_wc[i], d.z_rc[i]);
-        // x-row of J_i = [1, 0, 0, 0, zx, -yi] over (u, v, w, p, q, r).
-        me[0][0] += mi;
-        me[0][2] += mi * zx;
-        me[2][0] += mi * zx;
-        me[2][2] += mi * zx * zx;
-        mo[2][2] += mi * yi * yi;
-        // y-row of J_i = [0, 1, 0, -zy, 0, xi].
-        mo[0][0] += mi;
-        mo[0][1] -= mi * zy;
-        mo[1][0] -= mi * zy;
-        mo[0][2] += mi * xi;
-        mo[2][0] += mi * xi;
-        mo[1][1] += mi * zy * zy;
-        mo[1][2] -= mi * zy * xi;
-        mo[2][1] -= mi * zy * xi;
-        mo[2][2] += mi * xi * xi;
-    }
-    d.minv_even = invert3(&me).ok_or("body.Iyy: composite pitch mass matrix is singular")?;
-    d.minv_odd = invert3(&mo)
-        .ok_or("body.Ixx/body.Izz/body.Ixz: composite roll-yaw mass matrix is singular")?;
-
     // State at static equilibrium.
     for v in x.iter_mut() {
         *v = 0.0;
@@ -705,22 +708,4 @@ pub fn initialise(p: &Params, x: &mut [f64]) -> Result<Derived, String> {
         x[AIR_W + i] = d.x_static[i];
     }
     Ok(d)
-}
-
-fn invert3(m: &[[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
-    let mm = nalgebra::Matrix3::new(
-        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
-    );
-    let inv = mm.try_inverse()?;
-    let mut out = [[0.0; 3]; 3];
-    for (r, row) in out.iter_mut().enumerate() {
-        for (c, v) in row.iter_mut().enumerate() {
-            *v = inv[(r, c)];
-        }
-    }
-    if out.iter().flatten().all(|v| v.is_finite()) {
-        Some(out)
-    } else {
-        None
-    }
 }

@@ -1,7 +1,7 @@
 //! A vehicle at rest on a flat road stays at rest, and its loads are the textbook ones.
 mod common;
 
-use vehicle::{idx, Params};
+use vehicle::Params;
 
 #[test]
 fn rest_stays_at_rest_and_loads_match_weight() {
@@ -21,17 +21,7 @@ fn rest_stays_at_rest_and_loads_match_weight() {
     let rear = v.out.fz[2] + v.out.fz[3];
     assert!(common::rel(front, m * g * b / l) < 1e-9, "front {front}");
     assert!(common::rel(rear, m * g * a / l) < 1e-9, "rear {rear}");
-    let mut worst: f64 = 0.0;
-    common::run(&mut v, 10.0, 0.01, |v| {
-        let x = v.state();
-        for i in [idx::U, idx::V, idx::W, idx::P, idx::Q, idx::R] {
-            worst = worst.max(x[i].abs());
-        }
-        for i in 0..4 {
-            worst = worst.max(x[idx::WU + i].abs()).max(x[idx::OMEGA + i].abs());
-        }
-    })
-    .expect("run");
+    let worst = common::largest_velocity(&mut v, 10.0);
     assert!(worst < 1e-9, "largest velocity {worst}");
     let sum: f64 = v.out.fz.iter().sum();
     assert!(common::rel(sum, m * g) < 1e-9);

@@ -61,3 +61,23 @@ pub fn hold_speed(v: &mut Vehicle, target: f64) {
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
+
+/// Runs `duration` seconds with the current inputs and returns the largest |velocity| of
+/// the body, unsprung masses, wheel spin and air-spring pipe air seen at 10 ms points.
+pub fn largest_velocity(v: &mut Vehicle, duration: f64) -> f64 {
+    use vehicle::idx;
+    let mut worst: f64 = 0.0;
+    let t_end = v.time() + duration;
+    run(v, t_end, 0.01, |v| {
+        let x = v.state();
+        let rates = (idx::U..=idx::R)
+            .chain(idx::WU..idx::WU + 4)
+            .chain(idx::OMEGA..idx::OMEGA + 4)
+            .chain(idx::AIR_V..idx::AIR_V + 4);
+        for i in rates {
+            worst = worst.max(x[i].abs());
+        }
+    })
+    .expect("run at rest");
+    worst
+}
