@@ -4,9 +4,8 @@
 //! bytes, start values against the XML, threads, and (feature `panic-test`) a panic coming
 //! back as fmi2Fatal. Variables are picked from the table by kind, not by hard-coded name.
 //!
-//! The logger is a Rust function: Rust cannot define a variadic function on stable, so it
-//! takes the one argument the FMU always passes after the "%s" format as a sixth fixed
-//! argument, which on x86-64 System V arrives in the same register as the variadic one.
+//! The logger is the variadic C function of tests/c/logger.c, which formats with vsnprintf
+//! as importers do (a '%' passed as format would show); see `c_logger` for the fallback.
 #![cfg(all(target_arch = "x86_64", target_os = "linux"))]
 
 #[cfg(not(chassis_exports))]
@@ -135,14 +134,6 @@ mod exported {
         lines: Mutex<Vec<(String, fmi2Status, String, String)>>,
     }
 
-    type FixedLogger = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        fmi2String,
-    );
     type VariadicLogger = unsafe extern "C" fn(
         fmi2ComponentEnvironment,
         fmi2String,
@@ -152,13 +143,14 @@ mod exported {
         ...
     );
 
-    unsafe extern "C" fn logger(
+    /// Stores one formatted message; `format` is what the FMU passed as the format string.
+    unsafe fn record(
         env: fmi2ComponentEnvironment,
         name: fmi2String,
         status: fmi2Status,
         category: fmi2String,
         format: fmi2String,
-        arg: fmi2String,
+        text: fmi2String,
     ) {
         let s = |p: fmi2String| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
         assert_eq!(s(format), "%s", "messages go through %s");
@@ -166,14 +158,74 @@ mod exported {
         env.lines
             .lock()
             .unwrap()
-            .push((s(name), status, s(category), s(arg)));
+            .push((s(name), status, s(category), s(text)));
+    }
+
+    // The real variadic C logger of tests/c/logger.c (vsnprintf, like an importer), linked
+    // in by build.rs; it calls back here.
+    #[cfg(c_test_logger)]
+    mod c_logger {
+        use super::*;
+        extern "C" {
+            pub fn fmi2_test_logger(
+                env: fmi2ComponentEnvironment,
+                name: fmi2String,
+                status: fmi2Status,
+                category: fmi2String,
+                message: fmi2String,
+                ...
+            );
+        }
+        #[no_mangle]
+        unsafe extern "C" fn fmi2_test_record(
+            env: fmi2ComponentEnvironment,
+            name: fmi2String,
+            status: fmi2Status,
+            category: fmi2String,
+            format: fmi2String,
+            text: fmi2String,
+        ) {
+            unsafe { record(env, name, status, category, format, text) }
+        }
+        pub fn logger() -> VariadicLogger {
+            fmi2_test_logger
+        }
+    }
+
+    // Without a C compiler: Rust cannot define a variadic function on stable, so the stand-in
+    // takes the one argument the FMU passes after "%s" as a sixth fixed argument, which on
+    // x86-64 System V arrives in the same register as the variadic one.
+    #[cfg(not(c_test_logger))]
+    mod c_logger {
+        use super::*;
+        type FixedLogger = unsafe extern "C" fn(
+            fmi2ComponentEnvironment,
+            fmi2String,
+            fmi2Status,
+            fmi2String,
+            fmi2String,
+            fmi2String,
+        );
+        unsafe extern "C" fn stand_in(
+            env: fmi2ComponentEnvironment,
+            name: fmi2String,
+            status: fmi2Status,
+            category: fmi2String,
+            format: fmi2String,
+            arg: fmi2String,
+        ) {
+            unsafe { record(env, name, status, category, format, arg) }
+        }
+        pub fn logger() -> VariadicLogger {
+            let f: FixedLogger = stand_in;
+            // SAFETY: see the comment above this module.
+            unsafe { std::mem::transmute::<FixedLogger, VariadicLogger>(f) }
+        }
     }
 
     fn callbacks(env: &Env) -> fmi2CallbackFunctions {
-        let f: FixedLogger = logger;
         fmi2CallbackFunctions {
-            // SAFETY: see the module comment.
-            logger: Some(unsafe { std::mem::transmute::<FixedLogger, VariadicLogger>(f) }),
+            logger: Some(c_logger::logger()),
             allocateMemory: None,
             freeMemory: None,
             stepFinished: None,
@@ -457,6 +509,15 @@ mod exported {
         assert_eq!(errors.len(), 4, "{lines:?}");
         assert!(errors[2].contains("GUID {0} does not match"));
         assert!(errors[3].contains("not fmi2CoSimulation"));
+    }
+
+    #[test]
+    fn percent_signs_in_messages_are_data_not_format() {
+        let f = Fmu::new();
+        let category = c"log%s%n%d";
+        let p = category.as_ptr();
+        assert_eq!(unsafe { fmi2SetDebugLogging(f.c, fmi2True, 1, &p) }, fmi2Error);
+        f.expect_log(fmi2Error, "unknown log category \"log%s%n%d\"");
     }
 
     #[test]
