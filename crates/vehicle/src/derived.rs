@@ -8,6 +8,8 @@
 
 use std::f64::consts::PI;
 
+use serde::{Deserialize, Serialize};
+
 use tyre::{ForceLaw, TyreInput};
 
 use crate::params::{Params, SpringKind, SuspensionKind};
@@ -16,7 +18,7 @@ use crate::params::{Params, SpringKind, SuspensionKind};
 pub const G_STANDARD: f64 = 9.80665;
 
 /// Mass split and static geometry (the same formulas as `model::initialise`).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct MassSplit {
     /// Sprung mass, kg.
     pub m_s: f64,
@@ -57,7 +59,7 @@ impl MassSplit {
 
 /// Everything this module derives from a parameter set. Axle arrays `[front, rear]`,
 /// corner arrays `[fl, fr, rl, rr]`; SI units.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Characteristics {
     pub split: MassSplit,
     /// Static tyre load per corner, N.

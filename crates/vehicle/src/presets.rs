@@ -13,10 +13,11 @@
 use crate::derived::{tune_roll, MassSplit, G_STANDARD};
 use crate::estimate::{sprung_from_total, FT, SLUG, SLUG_FT2};
 use crate::params::{Params, SpringKind, SuspensionKind};
+use serde::{Deserialize, Serialize};
 use tyre::LawKind;
 
 /// The presets, 1-based as the FMI Enumeration.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum Preset {
     #[default]
     PassengerCar = 1,

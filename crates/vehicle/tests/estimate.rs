@@ -1,4 +1,6 @@
 //! Allen 2003 eq 18 inertia regression and the total-to-sprung mapping.
+// Indices run over parallel arrays (axes, axles).
+#![allow(clippy::needless_range_loop)]
 
 use vehicle::derived::characteristics;
 use vehicle::estimate::{allen, apply};

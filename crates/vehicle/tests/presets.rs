@@ -1,5 +1,7 @@
 //! Presets against their seeds: Allen 2003 Table 6 (small and medium SUV) and the truck
 //! paper's Table 2; every preset validates and drives.
+// Indices run over parallel arrays (axes, axles).
+#![allow(clippy::needless_range_loop)]
 
 use vehicle::derived::{characteristics, G_STANDARD};
 use vehicle::presets::Preset;
