@@ -516,7 +516,10 @@ mod exported {
         let f = Fmu::new();
         let category = c"log%s%n%d";
         let p = category.as_ptr();
-        assert_eq!(unsafe { fmi2SetDebugLogging(f.c, fmi2True, 1, &p) }, fmi2Error);
+        assert_eq!(
+            unsafe { fmi2SetDebugLogging(f.c, fmi2True, 1, &p) },
+            fmi2Error
+        );
         f.expect_log(fmi2Error, "unknown log category \"log%s%n%d\"");
     }
 
