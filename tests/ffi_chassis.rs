@@ -758,6 +758,68 @@ mod exported {
         b.free_state(t);
     }
 
+    /// A stable digest of a run's output bits, to compare runs across processes.
+    fn digest(run: &[Vec<u64>]) -> u64 {
+        run.iter().flatten().fold(0xcbf2_9ce4_8422_2325, |h, x| {
+            (h ^ x).wrapping_mul(0x100_0000_01b3)
+        })
+    }
+
+    const STATE_FILE: &str = "CHASSIS_FFI_STATE_FILE";
+
+    #[test]
+    fn serialised_state_continues_identically_in_a_fresh_process() {
+        let a = Fmu::initialised();
+        a.run(0.0, 0.01, 10);
+        let s = a.state();
+        let bytes = a.serialise(s);
+        a.free_state(s);
+        let expected = digest(&a.run(0.1, 0.01, 20));
+        let path = std::env::temp_dir().join(format!("chassis-state-{}.bin", std::process::id()));
+        std::fs::write(&path, &bytes).unwrap();
+        let out = std::process::Command::new(std::env::current_exe().unwrap())
+            .args([
+                "--exact",
+                "exported::fresh_process_child",
+                "--ignored",
+                "--nocapture",
+                "--test-threads=1",
+            ])
+            .env(STATE_FILE, &path)
+            .output()
+            .unwrap();
+        let _ = std::fs::remove_file(&path);
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{stdout}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(
+            stdout.contains(&format!("DIGEST {expected:016x}")),
+            "child printed: {stdout}"
+        );
+    }
+
+    /// The other half of the test above, in its own process.
+    #[test]
+    #[ignore = "run by serialised_state_continues_identically_in_a_fresh_process"]
+    fn fresh_process_child() {
+        let Some(path) = std::env::var_os(STATE_FILE) else {
+            return;
+        };
+        let bytes = std::fs::read(path).unwrap();
+        let f = Fmu::new();
+        let mut t = null_mut();
+        assert_eq!(
+            unsafe { fmi2DeSerializeFMUstate(f.c, bytes.as_ptr().cast(), bytes.len(), &mut t) },
+            fmi2OK
+        );
+        assert_eq!(unsafe { fmi2SetFMUstate(f.c, t) }, fmi2OK);
+        println!("DIGEST {:016x}", digest(&f.run(0.1, 0.01, 20)));
+        f.free_state(t);
+    }
+
     #[test]
     fn corrupted_serialised_state_is_an_error() {
         let a = Fmu::initialised();
