@@ -723,6 +723,44 @@ mod exported {
     }
 
     #[test]
+    fn results_do_not_depend_on_the_communication_step_size() {
+        // Driving (when the table has an initial speed), with a step on the first Real input
+        // (the steering wheel, in the table's order).
+        let u = input();
+        let speed = table().iter().find(|v| v.name == "vehicle.initialSpeed");
+        let at_end = |h: f64, n: usize| {
+            let f = Fmu::new();
+            if let Some(v) = speed {
+                assert_eq!(f.set(v.vr, 20.0), fmi2OK);
+            }
+            f.init();
+            assert_eq!(f.set(u.vr, 0.1 * u.max.unwrap_or(1.0).min(5.0)), fmi2OK);
+            let mut t = 0.0;
+            for _ in 0..n {
+                assert!(f.step(t, h) <= fmi2Warning, "{:?}", f.lines());
+                t += h;
+            }
+            let vrs = real_vrs(|v| v.causality == Causality::Output);
+            vrs.iter().map(|vr| f.get(*vr).1).collect::<Vec<f64>>()
+        };
+        let fine = at_end(0.001, 500);
+        for (h, n) in [(0.01, 50), (0.1, 5), (0.5, 1)] {
+            let coarse = at_end(h, n);
+            for ((a, b), v) in fine
+                .iter()
+                .zip(&coarse)
+                .zip(real_vrs(|v| v.causality == Causality::Output))
+            {
+                let name = table().iter().find(|x| x.vr == v).map_or("?", |x| x.name);
+                assert!(
+                    (a - b).abs() <= 1e-4 * a.abs().max(1.0),
+                    "{name}: {a} with h = 0.001, {b} with h = {h}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn state_round_trip_continues_bitwise_identically() {
         let f = Fmu::initialised();
         f.run(0.0, 0.01, 10);
