@@ -3,11 +3,14 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use vehicle::{Params, Vehicle, N_STATES};
 
-fn cornering_vehicle() -> Vehicle {
-    let p = Params {
+fn cornering_vehicle_with(law: tyre::LawKind) -> Vehicle {
+    let mut p = Params {
         initial_speed: 20.0,
         ..Default::default()
     };
+    for t in &mut p.tyre {
+        t.law = law;
+    }
     let mut v = Vehicle::new(p);
     v.inputs.steering_wheel_angle = 0.5;
     if let Err(e) = v.initialise(0.0) {
@@ -17,6 +20,19 @@ fn cornering_vehicle() -> Vehicle {
         panic!("advance: {e}");
     }
     v
+}
+
+fn cornering_vehicle() -> Vehicle {
+    cornering_vehicle_with(tyre::LawKind::MagicFormula)
+}
+
+fn rhs_full_vehicle_linear_tyres(c: &mut Criterion) {
+    let v = cornering_vehicle_with(tyre::LawKind::Linear);
+    let x = v.state().to_vec();
+    let mut dx = vec![0.0; N_STATES];
+    c.bench_function("rhs_full_vehicle_linear_tyres", |b| {
+        b.iter(|| v.rhs(black_box(&x), black_box(&mut dx)))
+    });
 }
 
 fn rhs_full_vehicle(c: &mut Criterion) {
@@ -38,5 +54,10 @@ fn step_1ms_rk4(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, rhs_full_vehicle, step_1ms_rk4);
+criterion_group!(
+    benches,
+    rhs_full_vehicle,
+    rhs_full_vehicle_linear_tyres,
+    step_1ms_rk4
+);
 criterion_main!(benches);

@@ -374,9 +374,11 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     let mut fxy = [[0.0; 2]; 4];
     let mut fjack = [0.0; 4];
     let mut fanti = [0.0; 4];
+    let mut dsc = [(0.0, 1.0); 4];
     for i in 0..4 {
         let k = corner_axle(i);
         let (s, c) = delta[i].sin_cos();
+        dsc[i] = (s, c);
         let fxx = c * e.fx[i] - s * e.fy[i];
         let fyy = s * e.fx[i] + c * e.fy[i];
         fxy[i] = [fxx, fyy];
@@ -476,12 +478,13 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     mm[(3, 5)] -= b.ixz;
     mm[(5, 3)] -= b.ixz;
     let rhs6 = nalgebra::Vector6::new(q.f[0], q.f[1], q.f[2], q.m[0], q.m[1], q.m[2]);
-    // Positive definite (validated masses and inertias), so the LU cannot fail; a NaN
-    // state gives NaN rates, which the integrator's check rejects.
-    let acc = mm
-        .lu()
-        .solve(&rhs6)
-        .unwrap_or_else(|| nalgebra::Vector6::repeat(f64::NAN));
+    // Symmetric positive definite (validated masses and inertias): Cholesky, no pivoting,
+    // so mirror images stay bit-exact. A NaN state gives NaN rates, which the integrator's
+    // check rejects.
+    let acc = match mm.cholesky() {
+        Some(ch) => ch.solve(&rhs6),
+        None => nalgebra::Vector6::repeat(f64::NAN),
+    };
     let (udot, vdot, wdot) = (acc[0], acc[1], acc[2]);
     let (pdot, qdot, rdot) = (acc[3], acc[4], acc[5]);
     dx[U] = udot;
@@ -562,7 +565,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         let tb = inp.brake_torque[i].max(0.0);
         let t_brake = (t_other + wp.inertia * om_w / tau).clamp(-tb, tb);
         dx[OMEGA + i] = (t_other - t_brake) / wp.inertia;
-        let (s, c) = delta[i].sin_cos();
+        let (s, c) = dsc[i];
         let vxw = c * vpx[i] + s * vpy[i];
         let vyw = -s * vpx[i] + c * vpy[i];
         let (dk, da) = p.tyre[k].slip_rates(x[KAPPA + i], x[ALPHA + i], vxw, vyw, om_w * re);
