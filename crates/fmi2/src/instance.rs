@@ -35,7 +35,9 @@ pub mod mask {
         | StepFailed.bit()
         | Terminated.bit()
         | Error.bit();
-    pub const SET_DEBUG_LOGGING: u32 = ALL_BUT_FATAL;
+    /// Not after an error: the checklist allows only reset/terminate/free/status/state then
+    /// (FMI 2.0 itself would also allow SetDebugLogging in Error).
+    pub const SET_DEBUG_LOGGING: u32 = ALL_BUT_FATAL & !Error.bit();
     pub const SETUP_EXPERIMENT: u32 = Instantiated.bit();
     pub const ENTER_INITIALIZATION_MODE: u32 = Instantiated.bit();
     pub const EXIT_INITIALIZATION_MODE: u32 = InitializationMode.bit();
@@ -47,8 +49,9 @@ pub mod mask {
     pub const SET: u32 = Instantiated.bit() | InitializationMode.bit() | StepComplete.bit();
     pub const FMU_STATE: u32 = ALL_BUT_FATAL;
     pub const STATUS: u32 = StepComplete.bit() | StepFailed.bit() | Terminated.bit() | Error.bit();
-    /// Functions the FMU does not support: they pass the state check and then say so.
-    pub const UNSUPPORTED: u32 = ALL_BUT_FATAL;
+    /// Functions the FMU does not support: they pass the state check (outside Error) and
+    /// then say so.
+    pub const UNSUPPORTED: u32 = ALL_BUT_FATAL & !Error.bit();
 }
 
 /// Everything an FMU state snapshot restores: the model and the glue's own bookkeeping.

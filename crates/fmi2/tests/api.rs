@@ -333,6 +333,15 @@ fn illegal_call_sequences_are_errors_with_a_log_line() {
         // After fmi2Error: only reset/terminate/free/status/state functions.
         assert_eq!(get(&i), fmi2Error, "{name}");
         assert_eq!(set(&i), fmi2Error, "{name}");
+        assert_eq!(
+            unsafe { api::fmi2SetDebugLogging::<Toy>(i.c, fmi2True, 0, null()) },
+            fmi2Error
+        );
+        assert_eq!(unsafe { api::fmi2CancelStep::<Toy>(i.c) }, fmi2Error);
+        i.expect_log(
+            fmi2Error,
+            "fmi2SetDebugLogging: illegal call sequence (in state Error)",
+        );
         let mut st = null_mut();
         unsafe {
             assert_eq!(api::fmi2GetFMUstate::<Toy>(i.c, &mut st), fmi2OK);
@@ -769,6 +778,7 @@ fn debug_logging_categories() {
     // Errors pass with logging off.
     assert_eq!(i.step(3.0, 1.0), fmi2Error);
     i.expect_log(fmi2Error, "fmi2DoStep");
+    assert_eq!(i.reset(), fmi2OK);
     assert_eq!(set(fmi2True, &[c"logAll"]), fmi2OK);
     assert_eq!(set(fmi2True, &[c"logNoSuchThing"]), fmi2Error);
     i.expect_log(
