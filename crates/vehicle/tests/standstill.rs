@@ -52,3 +52,38 @@ fn nothing_moves_at_rest_then_drive_torque_accelerates_smoothly() {
     assert!(common::rel(v.out.ax, expect) < 0.05);
     assert!(v.state()[idx::OMEGA + 2] > 0.0);
 }
+
+#[test]
+fn drives_away_brakes_to_a_stop_and_stays_stopped() {
+    let mut v = common::init(Params::default());
+    common::run(&mut v, 6.0, 0.01, |v| {
+        v.inputs.drive_torque = [0.0, 0.0, 300.0, 300.0]
+    })
+    .expect("drive");
+    let u_top = v.out.u;
+    v.inputs.drive_torque = [0.0; 4];
+    v.inputs.brake_torque = [700.0, 700.0, 400.0, 400.0];
+    let mut t_stop = None;
+    let mut x_max: f64 = 0.0;
+    common::run(&mut v, 12.0, 0.01, |v| {
+        if t_stop.is_none() && v.out.u.abs() < 1e-4 {
+            t_stop = Some(v.time());
+        }
+        x_max = x_max.max(v.out.x);
+    })
+    .expect("brake");
+    let t_stop = t_stop.expect("stopped");
+    let x_stop = v.out.x;
+    // The tread springs back by its braking deflection (millimetres), then rests.
+    let rock_back = x_max - x_stop;
+    assert!(rock_back < 0.02, "rolled back {rock_back} m");
+    // Brakes still on, then released: nothing creeps.
+    common::run(&mut v, 17.0, 0.01, |_| {}).expect("hold");
+    v.inputs.brake_torque = [0.0; 4];
+    common::run(&mut v, 22.0, 0.01, |_| {}).expect("released");
+    let drift = (v.out.x - x_stop).abs();
+    println!("top speed {u_top:.2} m/s, stopped at {t_stop:.2} s, rocked back {:.2} mm, drift over the next 10 s {drift:e} m, u {:e}", 1e3 * rock_back, v.out.u);
+    assert!(u_top > 4.0);
+    assert!(drift < 1e-3 && v.out.u.abs() < 1e-6);
+    assert!(v.state().iter().all(|s| s.is_finite()));
+}

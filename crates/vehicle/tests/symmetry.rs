@@ -4,11 +4,10 @@ mod common;
 
 use vehicle::Vehicle;
 
-fn step_steer(angle: f64) -> Vec<Vehicle> {
+fn step_steer(angle: f64, law: tyre::LawKind) -> Vec<Vehicle> {
     let mut p = vehicle::Params::default();
     for t in &mut p.tyre {
-        // The linear law is odd in slip angle by construction.
-        t.law = tyre::LawKind::Linear;
+        t.law = law;
     }
     p.initial_speed = 25.0;
     let mut v = common::init(p);
@@ -25,9 +24,18 @@ fn step_steer(angle: f64) -> Vec<Vehicle> {
 }
 
 #[test]
-fn left_step_steer_mirrors_right_exactly() {
-    let left = step_steer(0.5);
-    let right = step_steer(-0.5);
+fn left_step_steer_mirrors_right_exactly_linear_tyres() {
+    mirrored(tyre::LawKind::Linear);
+}
+
+#[test]
+fn left_step_steer_mirrors_right_exactly_magic_formula() {
+    mirrored(tyre::LawKind::MagicFormula);
+}
+
+fn mirrored(law: tyre::LawKind) {
+    let left = step_steer(0.5, law);
+    let right = step_steer(-0.5, law);
     let mut checked = 0;
     for (l, r) in left.iter().zip(&right) {
         let (a, b) = (&l.out, &r.out);
