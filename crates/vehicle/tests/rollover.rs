@@ -54,3 +54,29 @@ fn wheel_lift_stays_finite_and_the_roll_limit_stops_cleanly() {
         other => panic!("expected the roll limit, got {other:?}"),
     }
 }
+
+#[test]
+fn wheels_lift_and_land_again_without_rolling_over() {
+    let mut p = Params::default();
+    p.vehicle.cg_height = 0.65;
+    p.initial_speed = 25.0;
+    let mut v = common::init(p);
+    let (mut max_ltr, mut max_gap, mut max_roll) = (0.0f64, 0.0f64, 0.0f64);
+    common::run(&mut v, 6.0, 0.01, |v| {
+        let t = v.time();
+        // J-turn held 1.5 s, then straight again.
+        v.inputs.steering_wheel_angle = if t > 0.5 && t < 2.0 {
+            3.0 * (1.0 - (-(t - 0.5) / 0.1).exp())
+        } else {
+            0.0
+        };
+        max_ltr = max_ltr.max(v.out.ltr[0].abs()).max(v.out.ltr[1].abs());
+        max_gap = v.out.contact_gap.iter().fold(max_gap, |m, g| m.max(*g));
+        max_roll = max_roll.max(v.out.roll.abs());
+        assert!(v.state().iter().all(|s| s.is_finite()));
+    })
+    .expect("no error");
+    println!("lift and land: max |LTR| {max_ltr:.3}, largest contact gap {:.1} mm, max roll {:.3} rad, final roll {:.4} rad, all wheels down {}", 1e3 * max_gap, max_roll, v.out.roll, v.out.lift_off.iter().all(|l| !l));
+    assert!(max_ltr >= 1.0 - 1e-12 && max_gap > 0.0);
+    assert!(v.out.lift_off.iter().all(|l| !l) && v.out.roll.abs() < 0.02);
+}
