@@ -606,7 +606,12 @@ pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
             match snapshot::<M>(inst, F, FMUstate) {
                 Ok(s) => {
+                    // The stop time belongs to the importer's experiment, not to the model's
+                    // state: keep the one this instance was set up with, so a run restored from
+                    // a state saved at the end of an earlier run can continue past that end.
+                    let stop_time = inst.core.stop_time;
                     inst.core = s.core.clone();
+                    inst.core.stop_time = stop_time;
                     fmi2OK
                 }
                 Err(status) => status,

@@ -54,7 +54,8 @@ pub mod mask {
     pub const UNSUPPORTED: u32 = ALL_BUT_FATAL & !Error.bit();
 }
 
-/// Everything an FMU state snapshot restores: the model and the glue's own bookkeeping.
+/// Everything an FMU state snapshot holds: the model and the glue's own bookkeeping.
+/// fmi2SetFMUstate restores all of it except `stop_time`, which stays the experiment's.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Core<M> {
     pub model: M,

@@ -243,3 +243,34 @@ fn serialise_into_a_short_buffer_is_an_error() {
     };
     free(&a, s);
 }
+
+#[test]
+fn restored_state_keeps_the_stop_time_of_the_restoring_experiment() {
+    // A state saved at the end of a run with stop time 1 ...
+    let a = Inst::new();
+    unsafe {
+        assert_eq!(
+            api::fmi2SetupExperiment::<Toy>(a.c, fmi2False, 0.0, 0.0, fmi2True, 1.0),
+            fmi2OK
+        );
+        assert_eq!(api::fmi2EnterInitializationMode::<Toy>(a.c), fmi2OK);
+        assert_eq!(api::fmi2ExitInitializationMode::<Toy>(a.c), fmi2OK);
+    }
+    run(&a, 0.0, 20);
+    let saved = get_state(&a);
+    let bytes = serialise(&a, saved);
+    free(&a, saved);
+    assert_eq!(
+        a.step(1.0, 0.05),
+        fmi2Error,
+        "stop time 1 holds in the saving run"
+    );
+    // ... restored into a fresh instance without a stop time continues past 1 s.
+    let fresh = Inst::new();
+    let (status, s) = deserialise(&fresh, &bytes);
+    assert_eq!(status, fmi2OK);
+    unsafe { assert_eq!(api::fmi2SetFMUstate::<Toy>(fresh.c, s), fmi2OK) };
+    assert!((fresh.real(VR_TIME) - 1.0).abs() < 1e-12);
+    assert_eq!(run(&fresh, 1.0, 4).len(), 4);
+    free(&fresh, s);
+}
