@@ -3,13 +3,18 @@
 //!
 //! - `model`: maps FMI calls onto the vehicle (no physics, no C types).
 //! - `variables`: the variable table, the only place an FMI variable is declared.
+//! - `simulation`: the vehicle driven by the built-in manoeuvres, road and speed programs,
+//!   with the stability monitors (no FMI types).
 //! - `units`: unit definitions used by the table.
 //! - `fmi2_exports`: the exported C API, one line per function into the generic layer.
 
 mod fmi2_exports;
 mod model;
+pub mod preset_glue;
+pub mod simulation;
 mod units;
 mod variables;
+pub mod vehicle_file;
 
 pub use model::Chassis;
 

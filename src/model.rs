@@ -6,18 +6,21 @@ use fmi2::model::{DefaultExperiment, InstantiateContext, Log, LogLevel, Model, S
 use fmi2::variable::{EnumType, Unit, Variable};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
-use vehicle::{SimError, Vehicle};
+use crate::simulation::Simulation;
+use vehicle::SimError;
 
-/// The FMU's model: the vehicle plus what the FMU adds around it.
+/// The FMU's model: the vehicle with its built-in programs, plus what the FMU adds.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Chassis {
-    pub vehicle: Vehicle,
+    pub sim: Simulation,
     /// Folder of the FMU's `resources/`, when the importer gave one.
     pub resource_dir: Option<PathBuf>,
     /// Start time from fmi2SetupExperiment.
     pub start_time: f64,
     /// Solver tolerance requested by the importer (fmi2SetupExperiment), if any.
     pub tolerance: Option<f64>,
+    /// Preset, vehicle file, inertia estimate and calculated parameters.
+    pub setup: crate::preset_glue::Setup,
     /// Test-only: a setter that panics, to prove no panic crosses the C boundary.
     #[cfg(feature = "panic-test")]
     pub panic_trigger: f64,
@@ -60,10 +63,11 @@ impl Model for Chassis {
 
     fn new(ctx: &InstantiateContext) -> Self {
         Chassis {
-            vehicle: Vehicle::new(vehicle::Params::default()),
+            sim: Simulation::new(),
             resource_dir: ctx.resource_dir.clone(),
             start_time: 0.0,
             tolerance: None,
+            setup: crate::preset_glue::Setup::default(),
             #[cfg(feature = "panic-test")]
             panic_trigger: 0.0,
         }
@@ -80,7 +84,9 @@ impl Model for Chassis {
     }
 
     fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
-        let problems = self.vehicle.validate();
+        // Preset, vehicle file, FMI-set values, estimate: docs/parameters.md.
+        crate::preset_glue::prepare(self, log)?;
+        let problems = self.sim.validate();
         if !problems.is_empty() {
             for p in &problems {
                 log.log(LogLevel::Error, "logModel", p);
@@ -91,12 +97,11 @@ impl Model for Chassis {
                 problems.join("; ")
             ));
         }
-        self.vehicle.initialise(self.start_time)
+        self.sim.initialise(self.start_time)?;
+        crate::preset_glue::finish(self);
+        Ok(())
     }
 
-    fn after_set(&mut self) {
-        self.vehicle.refresh_outputs();
-    }
 
     fn do_step(
         &mut self,
@@ -104,14 +109,14 @@ impl Model for Chassis {
         step: f64,
         _log: &mut dyn Log,
     ) -> Result<(), StepError> {
-        match self.vehicle.advance_to(current_time + step) {
+        match self.sim.advance_to(current_time + step) {
             Ok(()) => Ok(()),
-            Err(e) => Err(discard(&e, self.vehicle.time())),
+            Err(e) => Err(discard(&e, self.sim.time())),
         }
     }
 
     fn time(&self) -> f64 {
-        self.vehicle.time()
+        self.sim.time()
     }
 }
 

@@ -64,6 +64,8 @@ pub static UNITS: &[Unit] = &[
     unit("K", [0, 0, 0, 0, 1, 0, 0, 0], &[]),
     unit("J/(kg.K)", [0, 2, -2, 0, -1, 0, 0, 0], &[]),
     unit("Hz", [0, 0, -1, 0, 0, 0, 0, 0], &[]),
+    unit("1/s", [0, 0, -1, 0, 0, 0, 0, 0], &[]),
+    unit("1/s2", [0, 0, -2, 0, 0, 0, 0, 0], &[]),
     // Gradients per lateral acceleration (understeer, roll): rad per m/s2, shown in deg/g.
     unit(
         "rad.s2/m",

@@ -9,7 +9,7 @@
 //! | range | group |
 //! | --- | --- |
 //! | 0 | time |
-//! | 1-99 | vehicle |
+//! | 1-99 | vehicle (50-59: preset, vehicle file, inertia estimate; `preset_glue`) |
 //! | 100-199 | body inertia |
 //! | 200-299 | steering |
 //! | 300-399 | aerodynamics |
@@ -17,6 +17,7 @@
 //! | 1000-1499, 1500-1999 | suspension front, rear |
 //! | 2000-2499, 2500-2999 | tyre and wheel front, rear |
 //! | 3000-3099 | per-wheel parameters |
+//! | 5000-5099 | calculated parameters (`preset_glue`) |
 //! | 10000-10999 | inputs |
 //! | 20000-20999 | vehicle outputs |
 //! | 21000-21999 | per-corner outputs |
@@ -30,6 +31,7 @@
 use crate::model::Chassis;
 use fmi2::variable::{Accessor, Causality, EnumType, Initial, Variability, Variable};
 use std::sync::OnceLock;
+use manoeuvre::{RoadKind, SpeedMode, SteeringKind};
 use tyre::{LawKind, Surface};
 use vehicle::{SolverKind, SpringKind, SuspensionKind};
 
@@ -57,7 +59,7 @@ fn unit_of(unit: &'static str) -> Option<&'static str> {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn real(
+pub(crate) fn real(
     vr: u32,
     name: &'static str,
     causality: Causality,
@@ -185,42 +187,128 @@ fn enum_par(
     }
 }
 
-/// Reads and writes a vehicle parameter `m.vehicle.params.<path>`.
+/// Reads and writes a vehicle parameter `m.sim.vehicle.params.<path>`.
 macro_rules! p {
     ($vr:expr, $name:expr, $unit:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
-        par($vr, $name, $unit, $min, $max, $desc, |m| m.vehicle.params.$($f)+, |m, v| {
-            m.vehicle.params.$($f)+ = v;
+        par($vr, $name, $unit, $min, $max, $desc, |m| m.sim.vehicle.params.$($f)+, |m, v| {
+            m.sim.vehicle.params.$($f)+ = v;
             Ok(())
         })
     };
 }
 
-/// A vehicle input `m.vehicle.inputs.<path>`.
+/// A vehicle input `m.sim.external.<path>`.
 macro_rules! i {
     ($vr:expr, $name:expr, $unit:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
-        input($vr, $name, $unit, $min, $max, $desc, |m| m.vehicle.inputs.$($f)+, |m, v| {
-            m.vehicle.inputs.$($f)+ = v;
+        input($vr, $name, $unit, $min, $max, $desc, |m| m.sim.external.$($f)+, |m, v| {
+            m.sim.external.$($f)+ = v;
             Ok(())
         })
     };
 }
 
-/// A vehicle output `m.vehicle.out.<path>`.
+/// A vehicle output `m.sim.vehicle.out.<path>`.
 macro_rules! o {
     ($vr:expr, $name:expr, $unit:expr, $desc:expr, $($f:tt)+) => {
-        out($vr, $name, $unit, $desc, |m| m.vehicle.out.$($f)+)
+        out($vr, $name, $unit, $desc, |m| m.sim.vehicle.out.$($f)+)
     };
 }
 
 /// An Enumeration parameter backed by a Rust enum with 1-based discriminants.
 macro_rules! e {
     ($vr:expr, $name:expr, $ty:expr, $conv:ident, $desc:expr, $($f:tt)+) => {
-        enum_par($vr, $name, $ty, $desc, |m| m.vehicle.params.$($f)+ as i32, |m, v| {
-            m.vehicle.params.$($f)+ = $conv(v)?;
+        enum_par($vr, $name, $ty, $desc, |m| m.sim.vehicle.params.$($f)+ as i32, |m, v| {
+            m.sim.vehicle.params.$($f)+ = $conv(v)?;
             Ok(())
         })
     };
 }
+
+/// A parameter of the built-in programs `m.sim.program_params.<path>`.
+macro_rules! pp {
+    ($vr:expr, $name:expr, $unit:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
+        par($vr, $name, $unit, $min, $max, $desc, |m| m.sim.program_params.$($f)+, |m, v| {
+            m.sim.program_params.$($f)+ = v;
+            Ok(())
+        })
+    };
+}
+
+/// An Integer parameter of the built-in programs.
+macro_rules! ipp {
+    ($vr:expr, $name:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            unit: None,
+            display_unit: None,
+            min: Some($min as f64),
+            max: Some($max as f64),
+            description: $desc,
+            accessor: Accessor::Integer {
+                get: |m| m.sim.program_params.$($f)+,
+                set: Some(|m, v| {
+                    m.sim.program_params.$($f)+ = v;
+                    Ok(())
+                }),
+            },
+        }
+    };
+}
+
+/// A monitor output `m.sim.program.monitors.<path>`.
+macro_rules! mon {
+    ($vr:expr, $name:expr, $unit:expr, $desc:expr, $($f:tt)+) => {
+        out($vr, $name, $unit, $desc, |m| m.sim.program.monitors.$($f)+)
+    };
+}
+
+pub static STEERING_KIND: EnumType = EnumType {
+    name: "SteeringProgram",
+    description: "Built-in steering-wheel program",
+    items: &[
+        (1, "external", "none: the steering input only"),
+        (2, "step", "ramp at manoeuvre.rate to manoeuvre.amplitude, hold"),
+        (3, "ramp", "steady ramp at manoeuvre.rate (steady-state handling)"),
+        (4, "jTurn", "exponential rise with time constant manoeuvre.tau (truck eq 2.18)"),
+        (5, "fishhook", "NHTSA fishhook: +A, dwell, -A, hold, back to zero at manoeuvre.rate"),
+        (6, "sineWithDwell", "FMVSS 126 sine with dwell at the second peak"),
+        (7, "sineSweep", "sine with linearly rising frequency"),
+    ],
+};
+pub static SPEED_MODE: EnumType = EnumType {
+    name: "SpeedMode",
+    description: "Speed control through wheel torques",
+    items: &[
+        (1, "external", "torques from the inputs only"),
+        (2, "hold", "PI control at the initial speed"),
+        (3, "releaseAtStart", "hold until the manoeuvre starts, then release the throttle"),
+    ],
+};
+pub static ROAD_PROFILE: EnumType = EnumType {
+    name: "RoadProfile",
+    description: "Built-in road profile (added to the road height inputs)",
+    items: &[
+        (1, "flat", "flat road"),
+        (2, "sine", "sine in time, separate left and right amplitudes"),
+        (3, "iso8608", "ISO 8608 random road of a class A-H"),
+        (4, "bump", "single cosine bump"),
+    ],
+};
+pub static MECHANISM: EnumType = EnumType {
+    name: "InstabilityMechanism",
+    description: "Which stability threshold was crossed first (truck sec 3)",
+    items: &[
+        (1, "stable", "no threshold crossed"),
+        (2, "rolloverWarning", "|LTR| passed 0.8 first, no lift-off"),
+        (3, "wheelLiftOff", "|LTR| passed 0.8 first and reached 1"),
+        (4, "sideSlip", "friction utilisation reached 1 first"),
+        (5, "combined", "wheel lift-off and friction saturation both"),
+    ],
+};
 
 pub static SUSPENSION_KIND: EnumType = EnumType {
     name: "SuspensionKind",
@@ -281,6 +369,11 @@ pub static ENUM_TYPES: &[&EnumType] = &[
     &TYRE_LAW,
     &SURFACE,
     &SOLVER_KIND,
+    &STEERING_KIND,
+    &SPEED_MODE,
+    &ROAD_PROFILE,
+    &MECHANISM,
+    &crate::preset_glue::VEHICLE_PRESET,
 ];
 
 fn bad_item(ty: &EnumType, v: i32) -> String {
@@ -327,6 +420,43 @@ fn solver_kind(v: i32) -> Result<SolverKind, String> {
     }
 }
 
+fn steering_kind(v: i32) -> Result<SteeringKind, String> {
+    match v {
+        1 => Ok(SteeringKind::External),
+        2 => Ok(SteeringKind::Step),
+        3 => Ok(SteeringKind::Ramp),
+        4 => Ok(SteeringKind::JTurn),
+        5 => Ok(SteeringKind::Fishhook),
+        6 => Ok(SteeringKind::SineWithDwell),
+        7 => Ok(SteeringKind::SineSweep),
+        _ => Err(bad_item(&STEERING_KIND, v)),
+    }
+}
+
+fn speed_mode(v: i32) -> Result<SpeedMode, String> {
+    match v {
+        1 => Ok(SpeedMode::External),
+        2 => Ok(SpeedMode::Hold),
+        3 => Ok(SpeedMode::ReleaseAtStart),
+        _ => Err(bad_item(&SPEED_MODE, v)),
+    }
+}
+
+fn road_kind(v: i32) -> Result<RoadKind, String> {
+    match v {
+        1 => Ok(RoadKind::Flat),
+        2 => Ok(RoadKind::Sine),
+        3 => Ok(RoadKind::Iso8608),
+        4 => Ok(RoadKind::Bump),
+        _ => Err(bad_item(&ROAD_PROFILE, v)),
+    }
+}
+
+/// An Enumeration parameter of the built-in programs.
+fn program_enum(vr: u32, name: &'static str, ty: &'static EnumType, description: &'static str, get: GetI, set: SetI) -> Variable<M> {
+    enum_par(vr, name, ty, description, get, set)
+}
+
 fn surface_code(s: Surface) -> i32 {
     match s {
         Surface::DryAsphalt => 1,
@@ -348,8 +478,8 @@ fn surface(v: i32) -> Result<Surface, String> {
 macro_rules! suspension {
     ($i:tt, $ax:literal, $b:expr) => {
         vec![
-            enum_par($b, concat!("susp.", $ax, ".kind"), &SUSPENSION_KIND, "Suspension architecture", |m| m.vehicle.params.susp[$i].kind as i32, |m, v| {
-                m.vehicle.params.susp[$i].kind = suspension_kind(v)?;
+            enum_par($b, concat!("susp.", $ax, ".kind"), &SUSPENSION_KIND, "Suspension architecture", |m| m.sim.vehicle.params.susp[$i].kind as i32, |m, v| {
+                m.sim.vehicle.params.susp[$i].kind = suspension_kind(v)?;
                 Ok(())
             }),
             p!($b + 1, concat!("susp.", $ax, ".track"), "m", 0.3, 4.0, "Track width, contact patch to contact patch", susp[$i].track),
@@ -378,9 +508,9 @@ macro_rules! suspension {
                 max: Some(vehicle::TABLE_POINTS as f64),
                 description: "Number of spring table points used",
                 accessor: Accessor::Integer {
-                    get: |m| m.vehicle.params.susp[$i].spring.table_points as i32,
+                    get: |m| m.sim.vehicle.params.susp[$i].spring.table_points as i32,
                     set: Some(|m, v| {
-                        m.vehicle.params.susp[$i].spring.table_points = v.max(0) as usize;
+                        m.sim.vehicle.params.susp[$i].spring.table_points = v.max(0) as usize;
                         Ok(())
                     }),
                 },
@@ -420,9 +550,9 @@ macro_rules! suspension {
                 max: None,
                 description: "Levelling valve: pressure set at initialisation to carry the static load at design height",
                 accessor: Accessor::Boolean {
-                    get: |m| m.vehicle.params.susp[$i].spring.air.levelling,
+                    get: |m| m.sim.vehicle.params.susp[$i].spring.air.levelling,
                     set: Some(|m, v| {
-                        m.vehicle.params.susp[$i].spring.air.levelling = v;
+                        m.sim.vehicle.params.susp[$i].spring.air.levelling = v;
                         Ok(())
                     }),
                 },
@@ -1177,7 +1307,7 @@ macro_rules! corner_outputs {
                 max: None,
                 description: "Wheel lifted off the road (Fz = 0)",
                 accessor: Accessor::Boolean {
-                    get: |m| m.vehicle.out.lift_off[$c],
+                    get: |m| m.sim.vehicle.out.lift_off[$c],
                     set: None,
                 },
             },
@@ -1235,455 +1365,163 @@ macro_rules! corner_params {
             concat!("tyre.", $cn, ".surface"),
             &SURFACE,
             "Road surface under the wheel (Burckhardt law)",
-            |m| surface_code(m.vehicle.params.surface[$c]),
+            |m| surface_code(m.sim.vehicle.params.surface[$c]),
             |m, v| {
-                m.vehicle.params.surface[$c] = surface(v)?;
+                m.sim.vehicle.params.surface[$c] = surface(v)?;
                 Ok(())
             },
         )]
     };
 }
 
+#[rustfmt::skip]
+#[rustfmt::skip]
 fn build() -> Vec<Variable<M>> {
     let mut t = vec![
-        real(
-            0,
-            "time",
-            Causality::Independent,
-            Variability::Continuous,
-            None,
-            "s",
-            (None, None),
-            "Simulation time",
-            |m| m.vehicle.time(),
-            None,
-        ),
+        real(0, "time", Causality::Independent, Variability::Continuous, None, "s", (None, None), "Simulation time", |m| m.sim.time(), None),
         // Vehicle.
-        p!(
-            1,
-            "vehicle.mass",
-            "kg",
-            1.0,
-            1e6,
-            "Total mass including unsprung masses",
-            vehicle.mass
-        ),
-        p!(
-            2,
-            "vehicle.cgToFront",
-            "m",
-            0.0,
-            20.0,
-            "Distance of the total CG behind the front axle (a)",
-            vehicle.cg_to_front
-        ),
-        p!(
-            3,
-            "vehicle.wheelbase",
-            "m",
-            0.5,
-            20.0,
-            "Wheelbase L",
-            vehicle.wheelbase
-        ),
-        p!(
-            4,
-            "vehicle.cgHeight",
-            "m",
-            0.05,
-            5.0,
-            "Height of the total CG above ground at static ride height",
-            vehicle.cg_height
-        ),
-        p!(
-            5,
-            "vehicle.gravity",
-            "m/s2",
-            0.1,
-            30.0,
-            "Gravitational acceleration",
-            vehicle.gravity
-        ),
-        p!(
-            6,
-            "vehicle.initialSpeed",
-            "m/s",
-            -100.0,
-            100.0,
-            "Forward speed at initialisation",
-            initial_speed
-        ),
-        p!(
-            7,
-            "vehicle.rollLimit",
-            "rad",
-            0.01,
-            1.5,
-            "Largest |roll| the model is valid for; beyond it the step is discarded",
-            roll_limit
-        ),
+        p!(1, "vehicle.mass", "kg", 1.0, 1e6, "Total mass including unsprung masses", vehicle.mass),
+        p!(2, "vehicle.cgToFront", "m", 0.0, 20.0, "Distance of the total CG behind the front axle (a)", vehicle.cg_to_front),
+        p!(3, "vehicle.wheelbase", "m", 0.5, 20.0, "Wheelbase L", vehicle.wheelbase),
+        p!(4, "vehicle.cgHeight", "m", 0.05, 5.0, "Height of the total CG above ground at static ride height", vehicle.cg_height),
+        p!(5, "vehicle.gravity", "m/s2", 0.1, 30.0, "Gravitational acceleration", vehicle.gravity),
+        p!(6, "vehicle.initialSpeed", "m/s", -100.0, 100.0, "Forward speed at initialisation", initial_speed),
+        p!(7, "vehicle.rollLimit", "rad", 0.01, 1.5, "Largest |roll| the model is valid for; beyond it the step is discarded", roll_limit),
         // Body.
-        p!(
-            100,
-            "body.Ixx",
-            "kg.m2",
-            1.0,
-            1e7,
-            "Sprung-body roll inertia about its CG",
-            body.ixx
-        ),
-        p!(
-            101,
-            "body.Iyy",
-            "kg.m2",
-            1.0,
-            1e7,
-            "Sprung-body pitch inertia about its CG",
-            body.iyy
-        ),
-        p!(
-            102,
-            "body.Izz",
-            "kg.m2",
-            1.0,
-            1e7,
-            "Sprung-body yaw inertia about its CG",
-            body.izz
-        ),
-        p!(
-            103,
-            "body.Ixz",
-            "kg.m2",
-            -1e7,
-            1e7,
-            "Sprung-body product of inertia Ixz",
-            body.ixz
-        ),
+        p!(100, "body.Ixx", "kg.m2", 1.0, 1e7, "Sprung-body roll inertia about its CG", body.ixx),
+        p!(101, "body.Iyy", "kg.m2", 1.0, 1e7, "Sprung-body pitch inertia about its CG", body.iyy),
+        p!(102, "body.Izz", "kg.m2", 1.0, 1e7, "Sprung-body yaw inertia about its CG", body.izz),
+        p!(103, "body.Ixz", "kg.m2", -1e7, 1e7, "Sprung-body product of inertia Ixz", body.ixz),
         // Steering.
-        p!(
-            200,
-            "steer.ratio",
-            "",
-            1.0,
-            100.0,
-            "Steering ratio, steering-wheel angle / road-wheel angle",
-            steer.ratio
-        ),
-        p!(
-            201,
-            "steer.ackermann",
-            "",
-            0.0,
-            1.0,
-            "Ackermann factor, 0 parallel, 1 full Ackermann",
-            steer.ackermann
-        ),
-        p!(
-            202,
-            "steer.mechanicalTrail",
-            "m",
-            -0.5,
-            0.5,
-            "Mechanical (caster) trail",
-            steer.mechanical_trail
-        ),
-        p!(
-            203,
-            "steer.armLength",
-            "m",
-            0.01,
-            1.0,
-            "Steering-arm length, rack force to kingpin moment",
-            steer.arm_length
-        ),
+        p!(200, "steer.ratio", "", 1.0, 100.0, "Steering ratio, steering-wheel angle / road-wheel angle", steer.ratio),
+        p!(201, "steer.ackermann", "", 0.0, 1.0, "Ackermann factor, 0 parallel, 1 full Ackermann", steer.ackermann),
+        p!(202, "steer.mechanicalTrail", "m", -0.5, 0.5, "Mechanical (caster) trail", steer.mechanical_trail),
+        p!(203, "steer.armLength", "m", 0.01, 1.0, "Steering-arm length, rack force to kingpin moment", steer.arm_length),
         // Aerodynamics.
-        p!(
-            300,
-            "aero.airDensity",
-            "kg/m3",
-            0.0,
-            5.0,
-            "Air density",
-            aero.air_density
-        ),
-        p!(
-            301,
-            "aero.Cd",
-            "",
-            0.0,
-            5.0,
-            "Drag coefficient",
-            aero.drag_coefficient
-        ),
-        p!(
-            302,
-            "aero.frontalArea",
-            "m2",
-            0.0,
-            50.0,
-            "Frontal area",
-            aero.frontal_area
-        ),
-        p!(
-            303,
-            "aero.ClFront",
-            "",
-            -10.0,
-            10.0,
-            "Lift coefficient at the front axle (negative = downforce)",
-            aero.lift_front
-        ),
-        p!(
-            304,
-            "aero.ClRear",
-            "",
-            -10.0,
-            10.0,
-            "Lift coefficient at the rear axle",
-            aero.lift_rear
-        ),
-        p!(
-            305,
-            "aero.Cy",
-            "",
-            0.0,
-            10.0,
-            "Side-force coefficient on the frontal area",
-            aero.side_coefficient
-        ),
-        p!(
-            306,
-            "aero.cpHeight",
-            "m",
-            -5.0,
-            10.0,
-            "Height of the centre of pressure above ground",
-            aero.cp_height
-        ),
-        p!(
-            307,
-            "aero.cpForward",
-            "m",
-            -20.0,
-            20.0,
-            "Centre of pressure ahead of the total CG",
-            aero.cp_forward
-        ),
+        p!(300, "aero.airDensity", "kg/m3", 0.0, 5.0, "Air density", aero.air_density),
+        p!(301, "aero.Cd", "", 0.0, 5.0, "Drag coefficient", aero.drag_coefficient),
+        p!(302, "aero.frontalArea", "m2", 0.0, 50.0, "Frontal area", aero.frontal_area),
+        p!(303, "aero.ClFront", "", -10.0, 10.0, "Lift coefficient at the front axle (negative = downforce)", aero.lift_front),
+        p!(304, "aero.ClRear", "", -10.0, 10.0, "Lift coefficient at the rear axle", aero.lift_rear),
+        p!(305, "aero.Cy", "", 0.0, 10.0, "Side-force coefficient on the frontal area", aero.side_coefficient),
+        p!(306, "aero.cpHeight", "m", -5.0, 10.0, "Height of the centre of pressure above ground", aero.cp_height),
+        p!(307, "aero.cpForward", "m", -20.0, 20.0, "Centre of pressure ahead of the total CG", aero.cp_forward),
         // Solver and brake.
-        e!(
-            400,
-            "solver.kind",
-            &SOLVER_KIND,
-            solver_kind,
-            "Integrator",
-            solver.kind
-        ),
-        p!(
-            401,
-            "solver.step",
-            "s",
-            1e-6,
-            0.01,
-            "Internal step of RK4",
-            solver.step
-        ),
-        p!(
-            402,
-            "solver.rtol",
-            "",
-            1e-12,
-            0.1,
-            "Relative tolerance of Dormand-Prince",
-            solver.rtol
-        ),
-        p!(
-            403,
-            "solver.atol",
-            "",
-            1e-15,
-            0.1,
-            "Absolute tolerance of Dormand-Prince",
-            solver.atol
-        ),
-        p!(
-            404,
-            "solver.maxStep",
-            "s",
-            1e-6,
-            0.1,
-            "Largest Dormand-Prince step",
-            solver.max_step
-        ),
-        p!(
-            410,
-            "brake.holdTimeConstant",
-            "s",
-            1e-4,
-            1.0,
-            "Time constant with which a brake that can hold the wheel stops it",
-            brake.hold_time_constant
-        ),
+        e!(400, "solver.kind", &SOLVER_KIND, solver_kind, "Integrator", solver.kind),
+        p!(401, "solver.step", "s", 1e-6, 0.01, "Internal step of RK4", solver.step),
+        p!(402, "solver.rtol", "", 1e-12, 0.1, "Relative tolerance of Dormand-Prince", solver.rtol),
+        p!(403, "solver.atol", "", 1e-15, 0.1, "Absolute tolerance of Dormand-Prince", solver.atol),
+        p!(404, "solver.maxStep", "s", 1e-6, 0.1, "Largest Dormand-Prince step", solver.max_step),
+        p!(410, "brake.holdTimeConstant", "s", 1e-4, 1.0, "Time constant with which a brake that can hold the wheel stops it", brake.hold_time_constant),
+        // Built-in steering programs (crate manoeuvre).
+        program_enum(500, "manoeuvre.kind", &STEERING_KIND, "Built-in steering-wheel program (added to the steering input)", |m| m.sim.program_params.steering.kind as i32, |m, v| {
+            m.sim.program_params.steering.kind = steering_kind(v)?;
+            Ok(())
+        }),
+        pp!(501, "manoeuvre.startTime", "s", 0.0, 1e5, "Time the program starts", steering.start_time),
+        pp!(502, "manoeuvre.amplitude", "rad", -20.0, 20.0, "Steering-wheel amplitude, sign = first direction (positive left)", steering.amplitude),
+        pp!(503, "manoeuvre.rate", "rad/s", 1e-3, 100.0, "Steering-wheel rate of step, ramp and fishhook (NHTSA 720 deg/s)", steering.rate),
+        pp!(504, "manoeuvre.tau", "s", 1e-3, 100.0, "J-turn time constant (truck eq 2.18)", steering.tau),
+        pp!(505, "manoeuvre.dwellTime", "s", 0.0, 100.0, "Dwell: fishhook at the first peak, sine-with-dwell at the second (FMVSS 126: 0.5 s)", steering.dwell_time),
+        pp!(506, "manoeuvre.rollRateThreshold", "rad/s", 0.0, 10.0, "Fishhook: end the dwell once |roll rate| falls below this (0 = fixed dwell)", steering.roll_rate_threshold),
+        pp!(507, "manoeuvre.holdTime", "s", 0.0, 100.0, "Fishhook hold at the second peak", steering.hold_time),
+        pp!(508, "manoeuvre.frequency", "Hz", 1e-3, 100.0, "Sine-with-dwell frequency (FMVSS 126: 0.7 Hz)", steering.frequency),
+        pp!(509, "manoeuvre.sweepStartFrequency", "Hz", 1e-3, 100.0, "Sine sweep start frequency", steering.sweep_start_frequency),
+        pp!(510, "manoeuvre.sweepEndFrequency", "Hz", 1e-3, 100.0, "Sine sweep end frequency", steering.sweep_end_frequency),
+        pp!(511, "manoeuvre.sweepDuration", "s", 1e-3, 1e5, "Sine sweep duration", steering.sweep_duration),
+        // Speed control.
+        program_enum(600, "speed.mode", &SPEED_MODE, "Speed control through wheel torques (added to the torque inputs)", |m| m.sim.program_params.speed.mode as i32, |m, v| {
+            m.sim.program_params.speed.mode = speed_mode(v)?;
+            Ok(())
+        }),
+        pp!(601, "speed.kp", "1/s", 0.0, 100.0, "Speed controller proportional gain (acceleration per speed error)", speed.kp),
+        pp!(602, "speed.ki", "1/s2", 0.0, 100.0, "Speed controller integral gain", speed.ki),
+        pp!(603, "speed.frontDriveShare", "", 0.0, 1.0, "Share of the drive force on the front axle (0 = rear-wheel drive)", speed.front_drive_share),
+        pp!(604, "speed.maxAcceleration", "m/s2", 1e-3, 50.0, "Largest commanded acceleration magnitude", speed.max_acceleration),
+        // Road profiles.
+        program_enum(650, "road.profile", &ROAD_PROFILE, "Built-in road profile (added to the road height inputs)", |m| m.sim.program_params.road.kind as i32, |m, v| {
+            m.sim.program_params.road.kind = road_kind(v)?;
+            Ok(())
+        }),
+        pp!(651, "road.sine.amplitudeLeft", "m", -1.0, 1.0, "Sine road amplitude, left wheels (Hassan: 10 mm)", road.sine_amplitude_left),
+        pp!(652, "road.sine.amplitudeRight", "m", -1.0, 1.0, "Sine road amplitude, right wheels (Hassan: 20 mm)", road.sine_amplitude_right),
+        pp!(653, "road.sine.frequency", "Hz", 1e-3, 200.0, "Sine road frequency", road.sine_frequency),
+        ipp!(654, "road.iso.class", 1, 8, "ISO 8608 road class, 1..8 = A..H", road.iso_class),
+        ipp!(655, "road.iso.seed", 0, i32::MAX, "ISO 8608 random seed (same seed, same road)", road.iso_seed),
+        pp!(656, "road.bump.height", "m", -1.0, 1.0, "Bump height", road.bump_height),
+        pp!(657, "road.bump.length", "m", 1e-3, 100.0, "Bump length along the road", road.bump_length),
+        pp!(658, "road.bump.position", "m", -1e6, 1e6, "Distance travelled by the front axle where the bump starts", road.bump_position),
         // Inputs.
-        i!(
-            10000,
-            "steer.steeringWheelAngle",
-            "rad",
-            -20.0,
-            20.0,
-            "Steering-wheel angle, positive steers left",
-            steering_wheel_angle
-        ),
-        i!(
-            10001,
-            "steer.rearAngle",
-            "rad",
-            -1.0,
-            1.0,
-            "Rear road-wheel steer angle (4WS), positive left",
-            rear_steer_angle
-        ),
-        i!(
-            10002,
-            "aero.crosswind",
-            "m/s",
-            -100.0,
-            100.0,
-            "Wind velocity along the vehicle's +y",
-            crosswind
-        ),
+        i!(10000, "steer.steeringWheelAngle", "rad", -20.0, 20.0, "Steering-wheel angle, positive steers left", steering_wheel_angle),
+        i!(10001, "steer.rearAngle", "rad", -1.0, 1.0, "Rear road-wheel steer angle (4WS), positive left", rear_steer_angle),
+        i!(10002, "aero.crosswind", "m/s", -100.0, 100.0, "Wind velocity along the vehicle's +y", crosswind),
         // Vehicle outputs.
-        o!(
-            20000,
-            "body.ax",
-            "m/s2",
-            "Longitudinal acceleration in body axes",
-            ax
-        ),
-        o!(
-            20001,
-            "body.ay",
-            "m/s2",
-            "Lateral acceleration dv/dt + u r (truck eq 2.15)",
-            ay
-        ),
-        o!(
-            20002,
-            "body.sideslip",
-            "rad",
-            "Body slip angle atan2(v, u), positive moving left of the heading",
-            beta
-        ),
-        o!(
-            20003,
-            "body.u",
-            "m/s",
-            "Forward velocity of the sprung-mass CG in body axes",
-            u
-        ),
+        o!(20000, "body.ax", "m/s2", "Longitudinal acceleration in body axes", ax),
+        o!(20001, "body.ay", "m/s2", "Lateral acceleration dv/dt + u r (truck eq 2.15)", ay),
+        o!(20002, "body.sideslip", "rad", "Body slip angle atan2(v, u), positive moving left of the heading", beta),
+        o!(20003, "body.u", "m/s", "Forward velocity of the sprung-mass CG in body axes", u),
         o!(20004, "body.v", "m/s", "Lateral velocity in body axes", v),
         o!(20005, "body.w", "m/s", "Vertical velocity in body axes", w),
-        o!(
-            20006,
-            "body.rollRate",
-            "rad/s",
-            "Roll rate p (body axes)",
-            roll_rate
-        ),
-        o!(
-            20007,
-            "body.pitchRate",
-            "rad/s",
-            "Pitch rate q (body axes)",
-            pitch_rate
-        ),
-        o!(
-            20008,
-            "body.yawRate",
-            "rad/s",
-            "Yaw rate r (body axes), positive turning left",
-            yaw_rate
-        ),
-        o!(
-            20009,
-            "body.roll",
-            "rad",
-            "Roll angle, positive right side down",
-            roll
-        ),
-        o!(
-            20010,
-            "body.pitch",
-            "rad",
-            "Pitch angle, positive nose down",
-            pitch
-        ),
-        o!(
-            20011,
-            "body.heave",
-            "m",
-            "Heave of the sprung-mass CG above its static height",
-            heave
-        ),
-        o!(
-            20012,
-            "body.speed",
-            "m/s",
-            "Horizontal speed of the sprung-mass CG",
-            speed
-        ),
+        o!(20006, "body.rollRate", "rad/s", "Roll rate p (body axes)", roll_rate),
+        o!(20007, "body.pitchRate", "rad/s", "Pitch rate q (body axes)", pitch_rate),
+        o!(20008, "body.yawRate", "rad/s", "Yaw rate r (body axes), positive turning left", yaw_rate),
+        o!(20009, "body.roll", "rad", "Roll angle, positive right side down", roll),
+        o!(20010, "body.pitch", "rad", "Pitch angle, positive nose down", pitch),
+        o!(20011, "body.heave", "m", "Heave of the sprung-mass CG above its static height", heave),
+        o!(20012, "body.speed", "m/s", "Horizontal speed of the sprung-mass CG", speed),
         o!(20013, "body.X", "m", "Global X of the sprung-mass CG", x),
         o!(20014, "body.Y", "m", "Global Y of the sprung-mass CG", y),
         o!(20015, "body.Z", "m", "Global Z of the sprung-mass CG", z),
         o!(20016, "body.heading", "rad", "Heading (yaw angle)", heading),
-        o!(
-            20100,
-            "steer.rackForce",
-            "N",
-            "Rack force holding the front wheels, positive pushes them left",
-            rack_force
-        ),
-        o!(
-            20101,
-            "steer.wheelTorque",
-            "N.m",
-            "Steering-wheel torque for an ideal gear",
-            steering_wheel_torque
-        ),
-        o!(
-            20200,
-            "tyre.etaMax",
-            "",
-            "Largest friction utilisation of the four wheels",
-            eta_max
-        ),
-        o!(
-            22000,
-            "axle.front.LTR",
-            "",
-            "Load transfer ratio (Fz_left - Fz_right)/(Fz_left + Fz_right) (truck eq 2.16)",
-            ltr[0]
-        ),
-        o!(
-            22001,
-            "axle.front.slipAngle",
-            "rad",
-            "Axle slip angle (mean of its two wheels)",
-            axle_slip_angle[0]
-        ),
-        o!(
-            22100,
-            "axle.rear.LTR",
-            "",
-            "Load transfer ratio (Fz_left - Fz_right)/(Fz_left + Fz_right) (truck eq 2.16)",
-            ltr[1]
-        ),
-        o!(
-            22101,
-            "axle.rear.slipAngle",
-            "rad",
-            "Axle slip angle (mean of its two wheels)",
-            axle_slip_angle[1]
-        ),
+        o!(20100, "steer.rackForce", "N", "Rack force holding the front wheels, positive pushes them left", rack_force),
+        o!(20101, "steer.wheelTorque", "N.m", "Steering-wheel torque for an ideal gear", steering_wheel_torque),
+        o!(20200, "tyre.etaMax", "", "Largest friction utilisation of the four wheels", eta_max),
+        out(20300, "steer.appliedSteeringWheelAngle", "rad", "Steering-wheel angle the vehicle sees: input plus built-in program", |m| m.sim.vehicle.inputs.steering_wheel_angle),
+        // Monitors, updated on every internal step (exact whatever the communication step).
+        mon!(23000, "monitor.front.maxAbsLTR", "", "Running maximum of |LTR|, front axle", max_abs_ltr[0]),
+        mon!(23001, "monitor.rear.maxAbsLTR", "", "Running maximum of |LTR|, rear axle", max_abs_ltr[1]),
+        mon!(23002, "monitor.maxEta", "", "Running maximum of the friction utilisation eta_max", max_eta),
+        mon!(23003, "monitor.maxAbsRoll", "rad", "Running maximum of |roll|", max_abs_roll),
+        mon!(23004, "monitor.maxAbsAy", "m/s2", "Running maximum of |a_y|", max_abs_ay),
+        mon!(23005, "monitor.maxAbsSideslip", "rad", "Running maximum of |body slip angle|", max_abs_sideslip),
+        mon!(23006, "monitor.timeLTRWarning", "s", "First time max |LTR| exceeds 0.8 (-1: never)", t_ltr_warning),
+        mon!(23007, "monitor.timeLTRLiftOff", "s", "First time max |LTR| reaches 1 (-1: never)", t_ltr_lift),
+        mon!(23008, "monitor.timeEtaSaturation", "s", "First time eta_max reaches 1 (-1: never)", t_eta_saturation),
+        Variable {
+            vr: 23009,
+            name: "monitor.twoWheelLiftOff",
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "Both wheels of one side 5 cm (2 in, NHTSA) off the road at once, so far",
+            accessor: Accessor::Boolean { get: |m| m.sim.program.monitors.two_wheel_lift_off, set: None },
+        },
+        mon!(23010, "monitor.timeTwoWheelLiftOff", "s", "First time of two-wheel lift-off (-1: never)", t_two_wheel_lift_off),
+        Variable {
+            vr: 23011,
+            name: "monitor.mechanism",
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "Dominant instability mechanism so far: whichever threshold was crossed first",
+            accessor: Accessor::Enumeration { ty: &MECHANISM, get: |m| m.sim.program.monitors.mechanism() as i32, set: None },
+        },
+        out(23020, "monitor.swd.peakYawRate", "rad/s", "Sine with dwell: peak yaw rate of the steering reversal", |m| m.sim.program.monitors.swd.peak_yaw_rate),
+        out(23021, "monitor.swd.yawRateRatio1000", "", "Sine with dwell: yaw rate 1.0 s after completion of steer / peak (FMVSS 126: <= 0.35; -1 until known)", |m| m.sim.program.monitors.swd.ratio_1000()),
+        out(23022, "monitor.swd.yawRateRatio1750", "", "Sine with dwell: yaw rate 1.75 s after completion of steer / peak (FMVSS 126: <= 0.20; -1 until known)", |m| m.sim.program.monitors.swd.ratio_1750()),
+        out(23023, "monitor.swd.lateralDisplacement", "m", "Sine with dwell: lateral displacement 1.07 s after start of steer, towards the first steer (-1e9 until known)", |m| m.sim.program.monitors.swd.lateral_displacement.unwrap_or(-1e9)),
+        o!(22000, "axle.front.LTR", "", "Load transfer ratio (Fz_left - Fz_right)/(Fz_left + Fz_right) (truck eq 2.16)", ltr[0]),
+        o!(22001, "axle.front.slipAngle", "rad", "Axle slip angle (mean of its two wheels)", axle_slip_angle[0]),
+        o!(22100, "axle.rear.LTR", "", "Load transfer ratio (Fz_left - Fz_right)/(Fz_left + Fz_right) (truck eq 2.16)", ltr[1]),
+        o!(22101, "axle.rear.slipAngle", "rad", "Axle slip angle (mean of its two wheels)", axle_slip_angle[1]),
     ];
     t.extend(suspension!(0, "front", 1000));
     t.extend(suspension!(1, "rear", 1500));
@@ -1701,6 +1539,7 @@ fn build() -> Vec<Variable<M>> {
     t.extend(corner_outputs!(1, "fr", 21100));
     t.extend(corner_outputs!(2, "rl", 21200));
     t.extend(corner_outputs!(3, "rr", 21300));
+    t.extend(crate::preset_glue::rows());
     #[cfg(feature = "panic-test")]
     t.push(input(
         90000,

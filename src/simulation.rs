@@ -1,0 +1,142 @@
+//! The vehicle driven by the built-in programs: plain Rust, no FMI types.
+//!
+//! Every internal step on the fixed grid `t0 + k h` (h = `solver.step`) the program
+//! (steering, speed control, road) is evaluated, added to the external inputs, the vehicle
+//! advances one step, and the monitors take a sample. The built-in signals and the
+//! monitors therefore live on the internal grid and do not depend on the communication
+//! step; a communication point off the grid only inserts one extra sample.
+
+use manoeuvre::{Feedback, Program, ProgramParams, Sample, SpeedPlant};
+use serde::{Deserialize, Serialize};
+use vehicle::{Inputs, SimError, Vehicle};
+
+#[derive(Clone, Serialize, Deserialize)]
+pub struct Simulation {
+    pub vehicle: Vehicle,
+    /// What the importer sets; the program's commands are added to these.
+    pub external: Inputs,
+    /// Built-in programs' parameters (FMI parameters).
+    pub program_params: ProgramParams,
+    /// Programs' running state and monitors (built at initialisation).
+    pub program: Program,
+    /// Start of the internal grid and the index of the last grid point reached.
+    grid_start: f64,
+    grid_index: u64,
+}
+
+impl Simulation {
+    pub fn new() -> Self {
+        Self {
+            vehicle: Vehicle::new(vehicle::Params::default()),
+            external: Inputs::default(),
+            program_params: ProgramParams::default(),
+            program: Program::default(),
+            grid_start: 0.0,
+            grid_index: 0,
+        }
+    }
+
+    /// One message per unusable parameter of the vehicle or the programs.
+    pub fn validate(&self) -> Vec<String> {
+        let mut m = self.vehicle.validate();
+        m.extend(self.program_params.validate());
+        m
+    }
+
+    /// Static equilibrium at the initial speed, programs reset, monitors primed.
+    pub fn initialise(&mut self, t0: f64) -> Result<(), String> {
+        let problems = self.validate();
+        if !problems.is_empty() {
+            return Err(problems.join("; "));
+        }
+        self.vehicle.inputs = self.external.clone();
+        self.vehicle.initialise(t0)?;
+        self.program = Program::start(self.program_params.clone(), self.vehicle.params.initial_speed);
+        self.grid_start = t0;
+        self.grid_index = 0;
+        // Apply the commands at t0 so the outputs show the inputs the first step will use.
+        self.apply_commands(t0, 0.0);
+        self.vehicle.refresh_outputs();
+        let s = self.sample();
+        self.program.observe(&s);
+        Ok(())
+    }
+
+    fn plant(&self) -> SpeedPlant {
+        let p = &self.vehicle.params;
+        SpeedPlant {
+            mass: p.vehicle.mass,
+            radius: [p.wheel[0].rolling_radius, p.wheel[1].rolling_radius],
+            front_load_share: 1.0 - p.vehicle.cg_to_front / p.vehicle.wheelbase,
+        }
+    }
+
+    /// The vehicle's inputs for the step from `t` over `h`: external plus program.
+    fn apply_commands(&mut self, t: f64, h: f64) {
+        let out = &self.vehicle.out;
+        let fb = Feedback { u: out.u, roll_rate: out.roll_rate };
+        let plant = self.plant();
+        let wheelbase = self.vehicle.params.vehicle.wheelbase;
+        let c = self.program.commands(t, h, fb, &plant, wheelbase);
+        let e = &self.external;
+        let inp = &mut self.vehicle.inputs;
+        inp.clone_from(e);
+        inp.steering_wheel_angle += c.steering_wheel_angle;
+        for k in 0..4 {
+            inp.drive_torque[k] += c.drive_torque[k];
+            inp.brake_torque[k] += c.brake_torque[k];
+            inp.road_height[k] += c.road_height[k];
+            inp.road_height_rate[k] += c.road_height_rate[k];
+        }
+    }
+
+    fn sample(&self) -> Sample {
+        let o = &self.vehicle.out;
+        Sample {
+            t: self.vehicle.time(),
+            ltr: o.ltr,
+            eta_max: o.eta_max,
+            roll: o.roll,
+            ay: o.ay,
+            sideslip: o.beta,
+            yaw_rate: o.yaw_rate,
+            gap: o.contact_gap,
+            x: o.x,
+            y: o.y,
+            heading: o.heading,
+        }
+    }
+
+    /// Advance to `t_end` through the internal grid. On error the vehicle keeps the last
+    /// good state and time.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
+        let h = self.vehicle.params.solver.step;
+        // Grid points closer than this to t_end count as t_end (importers accumulate t += h).
+        let eps = 1e-9 * h;
+        loop {
+            let t = self.vehicle.time();
+            if t >= t_end - eps {
+                return Ok(());
+            }
+            let next_grid = self.grid_start + (self.grid_index + 1) as f64 * h;
+            let (t_next, on_grid) = if next_grid <= t_end + eps { (next_grid, true) } else { (t_end, false) };
+            self.apply_commands(t, t_next - t);
+            self.vehicle.advance_to(t_next)?;
+            if on_grid {
+                self.grid_index += 1;
+            }
+            let s = self.sample();
+            self.program.observe(&s);
+        }
+    }
+
+    pub fn time(&self) -> f64 {
+        self.vehicle.time()
+    }
+}
+
+impl Default for Simulation {
+    fn default() -> Self {
+        Self::new()
+    }
+}
