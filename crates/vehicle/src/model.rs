@@ -200,16 +200,58 @@ impl Wrench {
     }
 }
 
-/// Front road-wheel angles from the bicycle angle `d0` with Ackermann factor `f`
-/// (`cot d_out - cot d_in = f t / L`, truck eq 2.9 with the track over the wheelbase);
-/// written with atan2 so it is defined at any angle and exactly odd in `d0`.
-pub(crate) fn ackermann(d0: f64, f: f64, track: f64, wheelbase: f64) -> [f64; 2] {
+/// Front road-wheel angles `(angle, sin, cos)` from the bicycle angle `d0` with Ackermann
+/// factor `f` (`cot d_out - cot d_in = f t / L`, truck eq 2.9 with the track over the
+/// wheelbase); written with atan2 so it is defined at any angle and exactly odd in `d0`.
+pub(crate) fn ackermann(d0: f64, f: f64, track: f64, wheelbase: f64) -> [(f64, f64, f64); 2] {
     let (s, c) = d0.sin_cos();
     let e = f * 0.5 * track * s;
-    [
-        (wheelbase * s).atan2(wheelbase * c - e),
-        (wheelbase * s).atan2(wheelbase * c + e),
-    ]
+    let y = wheelbase * s;
+    let wheel = |x: f64| {
+        let r = (x * x + y * y).sqrt();
+        (y.atan2(x), y / r, x / r)
+    };
+    [wheel(wheelbase * c - e), wheel(wheelbase * c + e)]
+}
+
+/// Solves `A x = b` for the symmetric positive definite 6x6 `A` by LDL^T (no pivoting, so
+/// mirror-image systems give bit-exact mirror-image solutions). `None` if `A` is not
+/// positive definite (or not finite).
+fn solve_spd6(a: &[[f64; 6]; 6], b: [f64; 6]) -> Option<[f64; 6]> {
+    let mut l = [[0.0; 6]; 6];
+    let mut dg = [0.0; 6];
+    for j in 0..6 {
+        let mut djj = a[j][j];
+        for k in 0..j {
+            djj -= l[j][k] * l[j][k] * dg[k];
+        }
+        if !(djj > 0.0 && djj.is_finite()) {
+            return None;
+        }
+        dg[j] = djj;
+        for i in j + 1..6 {
+            let mut v = a[i][j];
+            for k in 0..j {
+                v -= l[i][k] * l[j][k] * dg[k];
+            }
+            l[i][j] = v / djj;
+        }
+    }
+    let mut y = b;
+    for i in 0..6 {
+        for k in 0..i {
+            y[i] -= l[i][k] * y[k];
+        }
+    }
+    for i in 0..6 {
+        y[i] /= dg[i];
+    }
+    for i in (0..6).rev() {
+        for k in i + 1..6 {
+            y[i] -= l[k][i] * y[k];
+        }
+    }
+    Some(y)
 }
 
 /// The right-hand side with everything it reads.
@@ -323,15 +365,12 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     // --- Steering (geometric), tyre forces, compliance steer (Hac eq 18). ---
     let d0 = inp.steering_wheel_angle / p.steer.ratio;
     let front = ackermann(d0, p.steer.ackermann, p.susp[0].track, p.vehicle.wheelbase);
-    let geom = [
-        front[0],
-        front[1],
-        inp.rear_steer_angle,
-        inp.rear_steer_angle,
-    ];
+    let (rs, rc) = inp.rear_steer_angle.sin_cos();
+    let rear = (inp.rear_steer_angle, rs, rc);
+    let geom = [front[0], front[1], rear, rear];
     for i in 0..4 {
         let k = corner_axle(i);
-        let (s, c) = geom[i].sin_cos();
+        let (_, s, c) = geom[i];
         let vxw = c * vpx[i] + s * vpy[i];
         let vyw = -s * vpx[i] + c * vpy[i];
         let re = p.wheel[k].rolling_radius;
@@ -361,7 +400,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     for k in 0..2 {
         let fy_axle = e.fy[2 * k] + e.fy[2 * k + 1];
         for i in [2 * k, 2 * k + 1] {
-            delta[i] = geom[i] - p.steer.compliance[k] * fy_axle;
+            delta[i] = geom[i].0 - p.steer.compliance[k] * fy_axle;
         }
     }
     e.delta = delta;
@@ -370,14 +409,18 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     let h = p.vehicle.cg_height;
     let l = p.vehicle.wheelbase;
     let mut wr = [Wrench::default(); 4];
-    let mut mass = [[[0.0; 6]; 6]; 4];
+    let mut mass = [[0.0; 21]; 4];
     let mut fxy = [[0.0; 2]; 4];
     let mut fjack = [0.0; 4];
     let mut fanti = [0.0; 4];
     let mut dsc = [(0.0, 1.0); 4];
     for i in 0..4 {
         let k = corner_axle(i);
-        let (s, c) = delta[i].sin_cos();
+        let (s, c) = if p.steer.compliance[k] == 0.0 {
+            (geom[i].1, geom[i].2)
+        } else {
+            delta[i].sin_cos()
+        };
         dsc[i] = (s, c);
         let fxx = c * e.fx[i] - s * e.fy[i];
         let fyy = s * e.fx[i] + c * e.fy[i];
@@ -406,15 +449,17 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
             (tilt.row_y(), [d.cx[i], d.wy[i], d.z_rc[i]]),
         ];
         let mc = &mut mass[i];
-        *mc = [[0.0; 6]; 6];
         for (h, pt) in rows {
             let ph = cross(pt, h);
             let j = [h[0], h[1], h[2], ph[0], ph[1], ph[2]];
             let oo = cross(om, cross(om, pt));
             let c = h[0] * (wv[0] + oo[0]) + h[1] * (wv[1] + oo[1]) + h[2] * (wv[2] + oo[2]);
+            let mut n = 0;
             for r in 0..6 {
-                for col in 0..6 {
-                    mc[r][col] += m * j[r] * j[col];
+                let mj = m * j[r];
+                for col in r..6 {
+                    mc[n] += mj * j[col];
+                    n += 1;
                 }
             }
             for k in 0..3 {
@@ -463,28 +508,28 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     q = q.plus(&body);
     // Composite mass matrix: sprung body plus the unsprung horizontal inertia (pairwise
     // sums keep left/right mirror images bit-exact).
-    let mut mm = nalgebra::Matrix6::<f64>::zeros();
+    let mut mm = [[0.0; 6]; 6];
+    let mut n = 0;
     for r in 0..6 {
-        for c in 0..6 {
-            mm[(r, c)] = (mass[0][r][c] + mass[1][r][c]) + (mass[2][r][c] + mass[3][r][c]);
+        for c in r..6 {
+            let v = (mass[0][n] + mass[1][n]) + (mass[2][n] + mass[3][n]);
+            mm[r][c] = v;
+            mm[c][r] = v;
+            n += 1;
         }
     }
     for k in 0..3 {
-        mm[(k, k)] += m_s;
+        mm[k][k] += m_s;
     }
-    mm[(3, 3)] += b.ixx;
-    mm[(4, 4)] += b.iyy;
-    mm[(5, 5)] += b.izz;
-    mm[(3, 5)] -= b.ixz;
-    mm[(5, 3)] -= b.ixz;
-    let rhs6 = nalgebra::Vector6::new(q.f[0], q.f[1], q.f[2], q.m[0], q.m[1], q.m[2]);
-    // Symmetric positive definite (validated masses and inertias): Cholesky, no pivoting,
-    // so mirror images stay bit-exact. A NaN state gives NaN rates, which the integrator's
-    // check rejects.
-    let acc = match mm.cholesky() {
-        Some(ch) => ch.solve(&rhs6),
-        None => nalgebra::Vector6::repeat(f64::NAN),
-    };
+    mm[3][3] += b.ixx;
+    mm[4][4] += b.iyy;
+    mm[5][5] += b.izz;
+    mm[3][5] -= b.ixz;
+    mm[5][3] -= b.ixz;
+    // Positive definite for validated masses and inertias; a NaN state gives NaN rates,
+    // which the integrator's check rejects.
+    let acc =
+        solve_spd6(&mm, [q.f[0], q.f[1], q.f[2], q.m[0], q.m[1], q.m[2]]).unwrap_or([f64::NAN; 6]);
     let (udot, vdot, wdot) = (acc[0], acc[1], acc[2]);
     let (pdot, qdot, rdot) = (acc[3], acc[4], acc[5]);
     dx[U] = udot;
