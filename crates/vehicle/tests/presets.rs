@@ -165,7 +165,14 @@ fn every_preset_validates_and_drives_a_step_steer() {
         );
         p.initial_speed = 15.0;
         let c = characteristics(&p);
-        println!("{}: {c:?}", preset.name());
+        println!(
+            "{}: body I {:?} kg m^2, bars {:?} N m/rad, a {:.4} m, h {:.4} m\n{c:?}",
+            preset.name(),
+            [p.body.ixx, p.body.iyy, p.body.izz],
+            [p.susp[0].anti_roll_bar, p.susp[1].anti_roll_bar],
+            p.vehicle.cg_to_front,
+            p.vehicle.cg_height
+        );
         let mut v = Vehicle::new(p.clone());
         v.initialise(0.0).expect("initialise");
         v.inputs.steering_wheel_angle = 0.02 * p.steer.ratio;

@@ -1,0 +1,578 @@
+//! Exchangeable parameters: preset, vehicle file, inertia estimate and the calculated
+//! parameters, with the precedence rule applied at fmi2ExitInitializationMode:
+//!
+//! 1. every parameter whose value differs from its start value was set by the user;
+//! 2. params = defaults, then the preset (`vehicle.preset`; if the user left it at its
+//!    start value, the file's `"vehicle.preset"` key, if any), then the vehicle file
+//!    (`vehicle.file`), then the user-set values again;
+//! 3. with `vehicle.estimateInertia`, CG height and body inertias come from Allen eq 18,
+//!    except those among them the user set.
+//!
+//! So a single start value from fmpy overrides preset and file, and an importer that
+//! writes every parameter back with its XML start value still gets the preset or file.
+//! The price: setting a parameter through FMI to exactly its start value cannot override
+//! a preset or file (put it in a vehicle file instead). docs/parameters.md documents this.
+
+use std::path::{Path, PathBuf};
+
+use fmi2::model::{Log, LogLevel, Model};
+use fmi2::variable::{Accessor, Causality, EnumType, Initial, Variability, Variable};
+use serde::{Deserialize, Serialize};
+use vehicle::derived::{characteristics, Characteristics};
+use vehicle::presets::Preset;
+use vehicle::Params;
+
+use crate::model::Chassis;
+use crate::variables::real;
+use crate::vehicle_file::{self, Value};
+
+/// Roof height of the default car, m: 0.55 m CG height / 0.39 (Allen Fig 8).
+const DEFAULT_ROOF_HEIGHT: f64 = 1.41;
+
+/// What the FMU adds to the vehicle's parameters: the selectors and the derived values.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Setup {
+    /// [`vehicle.preset`].
+    pub preset: Preset,
+    /// [`vehicle.file`]: path of a vehicle file, absolute or relative to the resources.
+    pub file: String,
+    /// [`vehicle.estimateInertia`].
+    pub estimate_inertia: bool,
+    /// [`vehicle.roofHeight`], m.
+    pub roof_height: f64,
+    /// The calculated parameters, refreshed at the end of initialisation.
+    pub derived: Characteristics,
+}
+
+impl Default for Setup {
+    fn default() -> Self {
+        Setup {
+            preset: Preset::default(),
+            file: String::new(),
+            estimate_inertia: false,
+            roof_height: DEFAULT_ROOF_HEIGHT,
+            derived: characteristics(&Params::default()),
+        }
+    }
+}
+
+pub static VEHICLE_PRESET: EnumType = EnumType {
+    name: "VehiclePreset",
+    description: "Complete vehicle parameter set (docs/parameters.md)",
+    items: &[
+        (
+            1,
+            "passengerCar",
+            "generic passenger car, independent suspension, Magic Formula tyres (the defaults)",
+        ),
+        (2, "smallSuv", "small SUV, Allen 2003 Table 6"),
+        (3, "mediumSuv", "medium SUV, Allen 2003 Table 6"),
+        (
+            4,
+            "truck",
+            "1.25-t light truck, truck paper Table 2, air-sprung rear axle",
+        ),
+    ],
+};
+
+/// A calculated parameter (fixed, computed at initialisation) `m.setup.derived.<path>`.
+macro_rules! calc {
+    ($vr:expr, $name:expr, $unit:expr, $desc:expr, $($f:tt)+) => {
+        real(
+            $vr,
+            $name,
+            Causality::CalculatedParameter,
+            Variability::Fixed,
+            Some(Initial::Calculated),
+            $unit,
+            (None, None),
+            $desc,
+            |m| m.setup.derived.$($f)+,
+            None,
+        )
+    };
+}
+
+macro_rules! axle_rows {
+    ($k:tt, $ax:literal, $b:expr) => {
+        vec![
+            calc!(
+                $b,
+                concat!("axle.", $ax, ".staticLoad"),
+                "N",
+                "Static axle load at rest",
+                axle_load[$k]
+            ),
+            calc!(
+                $b + 1,
+                concat!("axle.", $ax, ".corneringStiffness"),
+                "N/rad",
+                "Axle cornering stiffness, tyre law linearised at the static load",
+                cornering_stiffness[$k]
+            ),
+            calc!(
+                $b + 2,
+                concat!("axle.", $ax, ".rollStiffness"),
+                "N.m/rad",
+                "Suspension roll stiffness (springs and anti-roll bar)",
+                roll_stiffness[$k]
+            ),
+            calc!(
+                $b + 3,
+                concat!("axle.", $ax, ".rideFrequency"),
+                "Hz",
+                "Body bounce natural frequency, spring and tyre in series",
+                ride_frequency[$k]
+            ),
+            calc!(
+                $b + 4,
+                concat!("axle.", $ax, ".rideDamping"),
+                "",
+                "Damping ratio of the body bounce mode",
+                ride_damping[$k]
+            ),
+        ]
+    };
+}
+
+/// A fixed parameter without unit or range (Enumeration, String, Boolean).
+fn selector(
+    vr: u32,
+    name: &'static str,
+    description: &'static str,
+    accessor: Accessor<Chassis>,
+) -> Variable<Chassis> {
+    Variable {
+        vr,
+        name,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        description,
+        accessor,
+    }
+}
+
+/// The rows this module adds to the variable table.
+pub fn rows() -> Vec<Variable<Chassis>> {
+    let mut t: Vec<Variable<Chassis>> = vec![
+        selector(
+            50,
+            "vehicle.preset",
+            "Vehicle preset the parameters start from (overridden by vehicle.file keys and single parameters)",
+            Accessor::Enumeration {
+                ty: &VEHICLE_PRESET,
+                get: |m| m.setup.preset as i32,
+                set: Some(|m, v| {
+                    m.setup.preset = Preset::from_code(v)
+                        .ok_or_else(|| format!("{v} is not a VehiclePreset"))?;
+                    Ok(())
+                }),
+            },
+        ),
+        selector(
+            51,
+            "vehicle.file",
+            "Vehicle file (JSON, keys are parameter names), absolute or relative to the FMU resources, e.g. vehicles/truck.json; empty = none",
+            Accessor::String {
+                get: |m| m.setup.file.as_str(),
+                set: Some(|m, v| {
+                    m.setup.file = v.to_owned();
+                    Ok(())
+                }),
+            },
+        ),
+        selector(
+            52,
+            "vehicle.estimateInertia",
+            "Estimate CG height (0.39 roof height, Allen Fig 8) and body inertias (Allen eq 18) from wheelbase, track, roof height and mass",
+            Accessor::Boolean {
+                get: |m| m.setup.estimate_inertia,
+                set: Some(|m, v| {
+                    m.setup.estimate_inertia = v;
+                    Ok(())
+                }),
+            },
+        ),
+        real(
+            53,
+            "vehicle.roofHeight",
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            "m",
+            (Some(0.3), Some(6.0)),
+            "Roof height above ground, input of the inertia estimate",
+            |m| m.setup.roof_height,
+            Some(|m, v| {
+                m.setup.roof_height = v;
+                Ok(())
+            }),
+        ),
+        calc!(5000, "vehicle.sprungMass", "kg", "Sprung mass: total less the unsprung masses", split.m_s),
+        calc!(5001, "vehicle.frontWeightShare", "", "Front axle load over the total weight", front_weight_share),
+        calc!(5002, "vehicle.staticStabilityFactor", "", "Static stability factor T/(2 H_cg), mean track (Allen eq 14)", static_stability_factor),
+        calc!(5003, "vehicle.cgToContact", "m", "Distance e from the CG to the tyre contact line, hypot(H_cg, T/2)", cg_to_contact),
+        calc!(5004, "vehicle.rollDivergenceTime", "s", "Roll divergence time constant sqrt(I'_x/(sqrt(2) m g e)) (Allen eq 13)", roll_divergence_time),
+        calc!(5005, "vehicle.understeerGradient", "rad.s2/m", "Understeer gradient from the axle cornering stiffnesses and steer compliance (Allen eqs 9-10)", understeer_gradient),
+        calc!(5006, "vehicle.characteristicSpeed", "m/s", "sqrt(L/|K|): characteristic speed (understeer) or critical speed (oversteer); 0 = neutral", characteristic_speed),
+        calc!(5007, "vehicle.rollGradient", "rad.s2/m", "Steady-state body roll per lateral acceleration, roll axis with tyre compliance", roll_gradient),
+        calc!(5008, "vehicle.frontRollStiffnessShare", "", "Front share of the suspension roll stiffness", front_roll_stiffness_share),
+        calc!(5009, "vehicle.IxxTotal", "kg.m2", "Roll inertia of the whole vehicle about its CG", inertia_total[0]),
+        calc!(5010, "vehicle.IyyTotal", "kg.m2", "Pitch inertia of the whole vehicle about its CG", inertia_total[1]),
+        calc!(5011, "vehicle.IzzTotal", "kg.m2", "Yaw inertia of the whole vehicle about its CG", inertia_total[2]),
+        calc!(5040, "tyre.fl.FzStatic", "N", "Static tyre load at rest", corner_load[0]),
+        calc!(5041, "tyre.fr.FzStatic", "N", "Static tyre load at rest", corner_load[1]),
+        calc!(5042, "tyre.rl.FzStatic", "N", "Static tyre load at rest", corner_load[2]),
+        calc!(5043, "tyre.rr.FzStatic", "N", "Static tyre load at rest", corner_load[3]),
+    ];
+    t.extend(axle_rows!(0, "front", 5020));
+    t.extend(axle_rows!(1, "rear", 5030));
+    t
+}
+
+/// A value read through the table.
+#[derive(Clone, Debug, PartialEq)]
+enum Val {
+    R(f64),
+    I(i32),
+    B(bool),
+    S(String),
+}
+
+fn read(v: &Variable<Chassis>, m: &Chassis) -> Val {
+    match &v.accessor {
+        Accessor::Real { get, .. } => Val::R(get(m)),
+        Accessor::Integer { get, .. } | Accessor::Enumeration { get, .. } => Val::I(get(m)),
+        Accessor::Boolean { get, .. } => Val::B(get(m)),
+        Accessor::String { get, .. } => Val::S(get(m).to_owned()),
+    }
+}
+
+fn write(v: &Variable<Chassis>, m: &mut Chassis, val: &Val) -> Result<(), String> {
+    let missing = || format!("{}: has no setter", v.name);
+    match (&v.accessor, val) {
+        (Accessor::Real { set, .. }, Val::R(x)) => set.ok_or_else(missing)?(m, *x),
+        (Accessor::Integer { set, .. } | Accessor::Enumeration { set, .. }, Val::I(x)) => {
+            set.ok_or_else(missing)?(m, *x)
+        }
+        (Accessor::Boolean { set, .. }, Val::B(x)) => set.ok_or_else(missing)?(m, *x),
+        (Accessor::String { set, .. }, Val::S(x)) => set.ok_or_else(missing)?(m, x),
+        _ => Err(format!("{}: value of the wrong type", v.name)),
+    }
+}
+
+/// Parameters a user or a file can set.
+fn is_settable_parameter(v: &Variable<Chassis>) -> bool {
+    v.causality == Causality::Parameter && v.accessor.has_setter()
+}
+
+/// Subsystems whose parameters are vehicle data (a vehicle file may set them); run
+/// settings (solver, initial speed, manoeuvre, road, speed control) are not.
+const VEHICLE_GROUPS: [&str; 9] = [
+    "vehicle.", "body.", "steer.", "aero.", "susp.", "tyre.", "wheel.", "brake.", "contact.",
+];
+
+/// Whether a vehicle file may set parameter `name` (`vehicle.preset` is read apart).
+fn is_file_key(name: &str) -> bool {
+    VEHICLE_GROUPS.iter().any(|g| name.starts_with(g))
+        && !matches!(
+            name,
+            "vehicle.file" | "vehicle.preset" | "vehicle.initialSpeed"
+        )
+}
+
+/// Whether the preset files list parameter `name` (the estimate switch and its input
+/// are not part of a preset).
+fn is_preset_key(name: &str) -> bool {
+    is_file_key(name) && !matches!(name, "vehicle.estimateInertia" | "vehicle.roofHeight")
+}
+
+fn range_text(v: &Variable<Chassis>) -> String {
+    let lo = v.min.map_or("-inf".to_owned(), |x| x.to_string());
+    let hi = v.max.map_or("inf".to_owned(), |x| x.to_string());
+    format!("[{lo}, {hi}]")
+}
+
+fn items_text(ty: &EnumType) -> String {
+    let items: Vec<String> = ty
+        .items
+        .iter()
+        .map(|(_, n, _)| format!("\"{n}\""))
+        .collect();
+    items.join(", ")
+}
+
+/// Converts a file value for row `v`, checking type and the table's range.
+fn from_file(v: &Variable<Chassis>, value: &Value) -> Result<Val, String> {
+    let in_range = |x: f64| !(v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m));
+    match (&v.accessor, value) {
+        (Accessor::Real { .. }, Value::Number(x)) => {
+            if in_range(*x) {
+                Ok(Val::R(*x))
+            } else {
+                Err(format!(
+                    "{x} is outside the allowed range {}",
+                    range_text(v)
+                ))
+            }
+        }
+        (Accessor::Real { .. }, _) => Err(format!("{value} is not a number (Real)")),
+        (Accessor::Integer { .. }, Value::Number(x)) => {
+            if x.fract() != 0.0 || x.abs() > f64::from(i32::MAX) {
+                Err(format!("{x} is not an integer"))
+            } else if in_range(*x) {
+                Ok(Val::I(*x as i32))
+            } else {
+                Err(format!(
+                    "{x} is outside the allowed range {}",
+                    range_text(v)
+                ))
+            }
+        }
+        (Accessor::Integer { .. }, _) => Err(format!("{value} is not an integer")),
+        (Accessor::Enumeration { ty, .. }, Value::Str(s)) => ty
+            .items
+            .iter()
+            .find(|(_, n, _)| n == s)
+            .map(|(k, _, _)| Val::I(*k))
+            .ok_or_else(|| format!("\"{s}\" is not one of {}", items_text(ty))),
+        (Accessor::Enumeration { ty, .. }, _) => Err(format!(
+            "{value} is not one of {} (a string)",
+            items_text(ty)
+        )),
+        (Accessor::Boolean { .. }, Value::Bool(b)) => Ok(Val::B(*b)),
+        (Accessor::Boolean { .. }, _) => Err(format!("{value} is not true or false")),
+        (Accessor::String { .. }, Value::Str(s)) => Ok(Val::S(s.clone())),
+        (Accessor::String { .. }, _) => Err(format!("{value} is not a string")),
+    }
+}
+
+/// Where `file` is: absolute, or relative to the FMU's resources folder (to the working
+/// directory when the importer gave none).
+pub fn resolve(file: &str, resource_dir: Option<&Path>) -> PathBuf {
+    let p = Path::new(file);
+    match resource_dir {
+        Some(dir) if !p.is_absolute() => dir.join(p),
+        _ => p.to_path_buf(),
+    }
+}
+
+/// A parsed vehicle file: its preset key and its other entries, checked against the table.
+struct FileValues {
+    preset: Option<Preset>,
+    values: Vec<(usize, Val)>,
+}
+
+fn read_file(file: &str, path: &Path) -> Result<FileValues, Vec<String>> {
+    let table = Chassis::variables();
+    let head = format!("vehicle.file \"{file}\" ({})", path.display());
+    let text =
+        std::fs::read_to_string(path).map_err(|e| vec![format!("{head}: cannot read: {e}")])?;
+    let entries = vehicle_file::parse(&text).map_err(|e| vec![format!("{head}: {e}")])?;
+    let mut out = FileValues {
+        preset: None,
+        values: Vec::new(),
+    };
+    let mut problems = Vec::new();
+    for e in &entries {
+        if e.key.starts_with('$') {
+            continue;
+        }
+        let at = format!("{head}, line {}, key \"{}\"", e.line, e.key);
+        if e.key == "vehicle.preset" {
+            match &e.value {
+                Value::Str(s) => match Preset::from_name(s) {
+                    Some(p) => out.preset = Some(p),
+                    None => problems.push(format!(
+                        "{at}: \"{s}\" is not one of {}",
+                        items_text(&VEHICLE_PRESET)
+                    )),
+                },
+                other => problems.push(format!(
+                    "{at}: {other} is not one of {} (a string)",
+                    items_text(&VEHICLE_PRESET)
+                )),
+            }
+            continue;
+        }
+        let Some(row) = table.iter().position(|v| v.name == e.key) else {
+            problems.push(format!(
+                "{at}: unknown key (not a variable of Chassis.fmu; the keys are the parameter names of docs/variables.md)"
+            ));
+            continue;
+        };
+        let v = &table[row];
+        if !is_settable_parameter(v) || !is_file_key(v.name) {
+            problems.push(format!(
+                "{at}: not a vehicle parameter a file can set (set it through FMI)"
+            ));
+            continue;
+        }
+        match from_file(v, &e.value) {
+            Ok(val) => out.values.push((row, val)),
+            Err(m) => problems.push(format!("{at}: {m}")),
+        }
+    }
+    if problems.is_empty() {
+        Ok(out)
+    } else {
+        Err(problems)
+    }
+}
+
+fn fail(log: &mut dyn Log, problems: Vec<String>) -> Result<(), String> {
+    for p in &problems {
+        log.log(LogLevel::Error, "logModel", p);
+    }
+    Err(problems.join("; "))
+}
+
+/// The vehicle parameters inside the FMU's model (the one place that knows the path).
+fn params(m: &Chassis) -> &Params {
+    &m.sim.vehicle.params
+}
+
+fn params_mut(m: &mut Chassis) -> &mut Params {
+    &mut m.sim.vehicle.params
+}
+
+/// A model with every start value.
+fn fresh(m: &Chassis) -> Chassis {
+    Chassis::new(&fmi2::model::InstantiateContext {
+        instance_name: String::new(),
+        resource_dir: m.resource_dir.clone(),
+    })
+}
+
+/// Rebuilds the parameters of `m` by the precedence rule of the module doc. Inputs and
+/// everything outside the parameters stay as they are.
+pub fn prepare(m: &mut Chassis, log: &mut dyn Log) -> Result<(), String> {
+    let table = Chassis::variables();
+    let mut work = fresh(m);
+    let user: Vec<usize> = (0..table.len())
+        .filter(|&k| {
+            is_settable_parameter(&table[k]) && read(&table[k], m) != read(&table[k], &work)
+        })
+        .collect();
+    let user_set = |name: &str| user.iter().any(|&k| table[k].name == name);
+
+    let file = if m.setup.file.is_empty() {
+        None
+    } else {
+        let path = resolve(&m.setup.file, m.resource_dir.as_deref());
+        match read_file(&m.setup.file, &path) {
+            Ok(f) => Some(f),
+            Err(problems) => return fail(log, problems),
+        }
+    };
+    let preset = match &file {
+        Some(FileValues {
+            preset: Some(p), ..
+        }) if !user_set("vehicle.preset") => *p,
+        _ => m.setup.preset,
+    };
+    *params_mut(&mut work) = preset.params();
+    work.setup.preset = preset;
+    let mut problems = Vec::new();
+    let file_values = file.map(|f| f.values).unwrap_or_default();
+    for (row, val) in &file_values {
+        if let Err(e) = write(&table[*row], &mut work, val) {
+            problems.push(e);
+        }
+    }
+    for &row in &user {
+        if let Err(e) = write(&table[row], &mut work, &read(&table[row], m)) {
+            problems.push(e);
+        }
+    }
+    if !problems.is_empty() {
+        return fail(log, problems);
+    }
+    if work.setup.estimate_inertia {
+        let keep = [
+            user_set("vehicle.cgHeight"),
+            user_set("body.Ixx"),
+            user_set("body.Iyy"),
+            user_set("body.Izz"),
+        ];
+        let roof = work.setup.roof_height;
+        if let Err(e) = vehicle::estimate::apply(params_mut(&mut work), roof, keep) {
+            return fail(log, vec![e]);
+        }
+    }
+    let source = match &m.setup.file {
+        f if f.is_empty() => String::new(),
+        f => format!(", vehicle file \"{f}\""),
+    };
+    log.log(
+        LogLevel::Info,
+        "logModel",
+        &format!(
+            "parameters: preset {}{source}, {} parameter(s) set through FMI{}",
+            preset.name(),
+            user.len(),
+            if work.setup.estimate_inertia {
+                ", inertia estimated (Allen eq 18)"
+            } else {
+                ""
+            }
+        ),
+    );
+    // Every parameter from `work` (a file may set any of them); inputs stay.
+    for v in table.iter().filter(|v| is_settable_parameter(v)) {
+        write(v, m, &read(v, &work))?;
+    }
+    m.setup = work.setup;
+    Ok(())
+}
+
+/// Refreshes the calculated parameters after a successful initialisation.
+pub fn finish(m: &mut Chassis) {
+    m.setup.derived = characteristics(params(m));
+}
+
+/// The vehicle file of a preset: every vehicle parameter (the keys a file can set) with
+/// the preset's value, after a `$comment` naming it. These are the files shipped in
+/// `resources/vehicles/` (a test keeps them in step).
+pub fn preset_file(preset: Preset) -> String {
+    let table = Chassis::variables();
+    let mut m = Chassis::new(&fmi2::model::InstantiateContext {
+        instance_name: String::new(),
+        resource_dir: None,
+    });
+    *params_mut(&mut m) = preset.params();
+    let mut pairs = vec![(
+        "$comment".to_owned(),
+        vehicle_file::quote(&format!(
+            "Chassis.fmu vehicle file: {} (vehicle.preset = {}); keys are FMI parameter names, see docs/parameters.md",
+            preset.description(),
+            preset.name()
+        )),
+    )];
+    for v in table
+        .iter()
+        .filter(|v| is_settable_parameter(v) && is_preset_key(v.name))
+    {
+        let text = match (&v.accessor, read(v, &m)) {
+            (Accessor::Enumeration { ty, .. }, Val::I(k)) => {
+                let name = ty
+                    .items
+                    .iter()
+                    .find(|(x, _, _)| *x == k)
+                    .map_or("?", |(_, n, _)| n);
+                vehicle_file::quote(name)
+            }
+            (_, Val::R(x)) => format!("{x}"),
+            (_, Val::I(x)) => format!("{x}"),
+            (_, Val::B(b)) => format!("{b}"),
+            (_, Val::S(s)) => vehicle_file::quote(&s),
+        };
+        pairs.push((v.name.to_owned(), text));
+    }
+    vehicle_file::write(&pairs)
+}

@@ -1,0 +1,195 @@
+//! Precedence of preset, vehicle file and single FMI values (docs/parameters.md): a value
+//! set through FMI overrides preset and file; an importer that writes every parameter back
+//! with its XML start value still gets the selected preset or file.
+
+#[path = "params_common.rs"]
+mod common;
+
+use common::*;
+use fmi2::types::fmi2Status::*;
+use vehicle::estimate::allen;
+use vehicle::presets::Preset;
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a / b - 1.0).abs()
+}
+
+/// The whole parameter set of an instance, as text per parameter.
+fn all_parameters(f: &Fmu) -> Vec<(String, String)> {
+    parameters()
+        .map(|v| (v.name.to_owned(), f.text(v)))
+        .collect()
+}
+
+#[test]
+fn preset_only_gives_the_preset_and_its_calculated_parameters() {
+    let f = Fmu::new();
+    assert_eq!(f.preset("truck"), fmi2OK);
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    assert_eq!(f.real("vehicle.mass"), 2985.0);
+    assert_eq!(f.real("susp.front.springRate"), 86_920.0);
+    assert_eq!(
+        f.int("tyre.front.law"),
+        enum_value("tyre.front.law", "burckhardt")
+    );
+    assert_eq!(
+        f.int("susp.rear.spring.kind"),
+        enum_value("susp.rear.spring.kind", "air")
+    );
+    let g = f.real("vehicle.gravity");
+    let loads = f.real("axle.front.staticLoad") + f.real("axle.rear.staticLoad");
+    assert!(rel(loads, 2985.0 * g) < 1e-12);
+    assert_eq!(f.step(0.0, 0.01), fmi2OK);
+}
+
+#[test]
+fn file_only_gives_the_file_values() {
+    let f = Fmu::new();
+    assert_eq!(f.set_str("vehicle.file", "vehicles/smallSuv.json"), fmi2OK);
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    let want = Preset::SmallSuv.params();
+    assert_eq!(f.real("vehicle.mass"), want.vehicle.mass);
+    assert_eq!(f.real("vehicle.wheelbase"), want.vehicle.wheelbase);
+    assert_eq!(f.real("body.Ixx"), want.body.ixx);
+    assert_eq!(
+        f.int("susp.rear.kind"),
+        enum_value("susp.rear.kind", "solidAxle")
+    );
+    // The preset selector itself stays at its start value: the file gave the values.
+    assert_eq!(
+        f.int("vehicle.preset"),
+        enum_value("vehicle.preset", "passengerCar")
+    );
+    assert!(rel(f.real("vehicle.rollDivergenceTime"), 0.307) < 0.01);
+}
+
+#[test]
+fn file_plus_one_start_value_the_start_value_wins() {
+    let f = Fmu::new();
+    assert_eq!(f.set_str("vehicle.file", "vehicles/mediumSuv.json"), fmi2OK);
+    assert_eq!(f.set_real("vehicle.mass", 2200.0), fmi2OK);
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    let want = Preset::MediumSuv.params();
+    assert_eq!(f.real("vehicle.mass"), 2200.0);
+    assert_eq!(f.real("vehicle.wheelbase"), want.vehicle.wheelbase);
+    assert_eq!(f.real("susp.front.antiRollBar"), want.susp[0].anti_roll_bar);
+}
+
+#[test]
+fn all_xml_start_values_written_back_plus_a_preset_gives_the_preset() {
+    // Start values as an importer reads them from the XML: a fresh instance's parameters.
+    let start = all_parameters(&Fmu::new());
+    let f = Fmu::new();
+    for v in parameters() {
+        let (_, text) = start.iter().find(|(n, _)| n == v.name).expect("listed");
+        let s = match &v.accessor {
+            fmi2::variable::Accessor::Real { .. } => f.set_real(v.name, text.parse().unwrap()),
+            fmi2::variable::Accessor::Integer { .. }
+            | fmi2::variable::Accessor::Enumeration { .. } => {
+                f.set_int(v.name, text.parse().unwrap())
+            }
+            fmi2::variable::Accessor::Boolean { .. } => f.set_bool(v.name, text == "true"),
+            fmi2::variable::Accessor::String { .. } => f.set_str(v.name, text),
+        };
+        assert_eq!(s, fmi2OK, "{}", v.name);
+    }
+    assert_eq!(f.preset("mediumSuv"), fmi2OK);
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    let want = Preset::MediumSuv.params();
+    assert_eq!(f.real("vehicle.mass"), want.vehicle.mass);
+    assert_eq!(f.real("susp.rear.antiRollBar"), want.susp[1].anti_roll_bar);
+    assert_eq!(f.real("steer.ratio"), 20.0);
+}
+
+#[test]
+fn start_value_overrides_a_preset_and_the_file_preset_key_is_a_base() {
+    let f = Fmu::new();
+    assert_eq!(f.preset("smallSuv"), fmi2OK);
+    assert_eq!(f.set_real("steer.ratio", 17.5), fmi2OK);
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    assert_eq!(f.real("steer.ratio"), 17.5);
+    assert_eq!(
+        f.real("vehicle.mass"),
+        Preset::SmallSuv.params().vehicle.mass
+    );
+
+    // A file may name a preset and change a few values on top of it.
+    let path = temp_file(
+        "base",
+        r#"{ "$comment": "loaded truck", "vehicle.preset": "truck", "vehicle.mass": 3100 }"#,
+    );
+    let f = Fmu::new();
+    assert_eq!(
+        f.set_str("vehicle.file", &path.display().to_string()),
+        fmi2OK
+    );
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    assert_eq!(f.real("vehicle.mass"), 3100.0);
+    assert_eq!(f.real("susp.front.springRate"), 86_920.0);
+    assert_eq!(
+        f.int("vehicle.preset"),
+        enum_value("vehicle.preset", "truck")
+    );
+
+    // The FMI preset wins over the file's preset key.
+    let f = Fmu::new();
+    assert_eq!(
+        f.set_str("vehicle.file", &path.display().to_string()),
+        fmi2OK
+    );
+    assert_eq!(f.preset("smallSuv"), fmi2OK);
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    assert_eq!(f.real("vehicle.mass"), 3100.0);
+    assert_eq!(
+        f.real("vehicle.wheelbase"),
+        Preset::SmallSuv.params().vehicle.wheelbase
+    );
+}
+
+#[test]
+fn estimate_inertia_sets_cg_height_and_total_inertias_from_allen_eq18() {
+    let f = Fmu::new();
+    assert_eq!(f.preset("smallSuv"), fmi2OK);
+    assert_eq!(f.set_bool("vehicle.estimateInertia", true), fmi2OK);
+    assert_eq!(f.set_real("vehicle.roofHeight", 1.70), fmi2OK);
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    let p = Preset::SmallSuv.params();
+    let track = 0.5 * (p.susp[0].track + p.susp[1].track);
+    let est = allen(p.vehicle.wheelbase, track, 1.70, p.vehicle.mass);
+    assert!(rel(f.real("vehicle.cgHeight"), 0.39 * 1.70) < 1e-12);
+    for (k, name) in ["vehicle.IxxTotal", "vehicle.IyyTotal", "vehicle.IzzTotal"]
+        .iter()
+        .enumerate()
+    {
+        assert!(rel(f.real(name), est.total[k]) < 1e-9, "{name}");
+    }
+    assert!(f.real("body.Ixx") < est.total[0]);
+
+    // A body inertia set through FMI is kept; the others are estimated.
+    let f = Fmu::new();
+    assert_eq!(f.set_bool("vehicle.estimateInertia", true), fmi2OK);
+    assert_eq!(f.set_real("body.Izz", 2500.0), fmi2OK);
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    assert_eq!(f.real("body.Izz"), 2500.0);
+    assert!(rel(f.real("vehicle.cgHeight"), 0.39 * 1.41) < 1e-12);
+}
+
+#[test]
+fn reset_returns_to_the_start_values() {
+    let f = Fmu::new();
+    assert_eq!(f.preset("truck"), fmi2OK);
+    assert_eq!(f.exit(), fmi2OK, "{}", f.errors());
+    assert_eq!(
+        unsafe { fmi2::api::fmi2Reset::<chassis::Chassis>(f.c) },
+        fmi2OK
+    );
+    assert_eq!(
+        unsafe { fmi2::api::fmi2EnterInitializationMode::<chassis::Chassis>(f.c) },
+        fmi2OK
+    );
+    assert_eq!(f.real("vehicle.mass"), 1500.0);
+    assert_eq!(
+        f.int("vehicle.preset"),
+        enum_value("vehicle.preset", "passengerCar")
+    );
+}

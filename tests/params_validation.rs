@@ -1,0 +1,179 @@
+//! Validation at initialisation: each rule, with a value the table's range lets through,
+//! ends fmi2ExitInitializationMode with fmi2Error and one message naming the parameter,
+//! its value and the rule (`Params::validate`, the estimate and the vehicle file).
+
+#[path = "params_common.rs"]
+mod common;
+
+use common::*;
+use fmi2::types::fmi2Status::*;
+
+/// A setting of the case: (name, value) by type.
+enum Set {
+    R(&'static str, f64),
+    E(&'static str, &'static str),
+    B(&'static str, bool),
+    I(&'static str, i32),
+}
+
+fn apply(f: &Fmu, s: &Set) {
+    let status = match *s {
+        Set::R(n, x) => f.set_real(n, x),
+        Set::E(n, item) => f.set_int(n, enum_value(n, item)),
+        Set::B(n, b) => f.set_bool(n, b),
+        Set::I(n, k) => f.set_int(n, k),
+    };
+    assert_eq!(status, fmi2OK);
+}
+
+/// Initialises with `sets` and asserts fmi2Error with `want` in the log.
+fn check(sets: &[Set], want: &str) {
+    let f = Fmu::new();
+    for s in sets {
+        apply(&f, s);
+    }
+    assert_eq!(f.exit(), fmi2Error, "accepted; expected {want}");
+    let e = f.errors();
+    assert!(e.contains(want), "expected {want:?} in\n{e}");
+}
+
+#[test]
+fn cg_must_lie_between_the_axles() {
+    check(
+        &[Set::R("vehicle.cgToFront", 3.0)],
+        "vehicle.cgToFront = 3: must lie strictly between 0 and vehicle.wheelbase",
+    );
+}
+
+#[test]
+fn unsprung_masses_must_leave_a_sprung_mass() {
+    check(
+        &[Set::R("vehicle.mass", 120.0)],
+        "total unsprung mass 150 kg must be less than vehicle.mass (120)",
+    );
+}
+
+#[test]
+fn independent_suspension_needs_a_wheel_mass() {
+    check(
+        &[Set::R("susp.front.unsprungMass", 0.0)],
+        "susp.front.unsprungMass = 0: must be > 0 for an independent suspension",
+    );
+}
+
+#[test]
+fn solid_axle_needs_roll_inertia() {
+    check(
+        &[
+            Set::E("susp.rear.kind", "solidAxle"),
+            Set::R("susp.rear.axleRollInertia", 0.0),
+        ],
+        "susp.rear.axleRollInertia = 0: must be finite and > 0",
+    );
+}
+
+#[test]
+fn product_of_inertia_must_keep_the_inertia_tensor_positive() {
+    check(
+        &[Set::R("body.Ixz", 1500.0)],
+        "body.Ixz = 1500: must satisfy Ixz^2 < Ixx Izz",
+    );
+}
+
+#[test]
+fn spring_rate_must_be_positive() {
+    check(
+        &[Set::R("susp.rear.springRate", 0.0)],
+        "susp.rear.springRate = 0: must be finite and > 0",
+    );
+}
+
+#[test]
+fn travel_limits_must_lie_on_either_side_of_the_design_position() {
+    check(
+        &[Set::R("susp.front.bumpTravel", 0.0)],
+        "susp.front.bumpTravel = 0: must be finite and > 0",
+    );
+    check(
+        &[Set::R("susp.rear.reboundTravel", 0.0)],
+        "susp.rear.reboundTravel = 0: must be finite and > 0",
+    );
+}
+
+#[test]
+fn roll_centre_must_lie_below_the_cg() {
+    check(
+        &[Set::R("susp.front.rollCentreHeight", 0.8)],
+        "susp.front.rollCentreHeight = 0.8: must lie between -0.5 m and vehicle.cgHeight",
+    );
+}
+
+#[test]
+fn spring_table_must_rise() {
+    check(
+        &[
+            Set::E("susp.front.spring.kind", "table"),
+            Set::R("susp.front.spring.tableDeflection[2]", -0.2),
+        ],
+        // Params::validate numbers table points from 0 while the FMI names count from 1.
+        "= -0.2: must be greater than point 0 (-0.1)",
+    );
+}
+
+#[test]
+fn air_spring_pressure_must_exceed_the_atmosphere() {
+    check(
+        &[
+            Set::E("susp.rear.spring.kind", "air"),
+            Set::R("susp.rear.air.pressure", 9.0e4),
+        ],
+        "susp.rear.air.pressure = 90000: must exceed susp.rear.air.atmosphericPressure",
+    );
+}
+
+#[test]
+fn unlevelled_air_spring_needs_an_elastic_rate() {
+    check(
+        &[
+            Set::E("susp.rear.spring.kind", "air"),
+            Set::B("susp.rear.air.levelling", false),
+            Set::R("susp.rear.air.elasticRate", 0.0),
+        ],
+        "susp.rear.air.elasticRate = 0: must be > 0 without levelling",
+    );
+}
+
+#[test]
+fn estimate_must_leave_the_body_a_positive_inertia() {
+    check(
+        &[
+            Set::B("vehicle.estimateInertia", true),
+            Set::R("susp.front.unsprungMass", 300.0),
+            Set::R("susp.rear.unsprungMass", 300.0),
+        ],
+        "is less than the unsprung masses' share",
+    );
+}
+
+#[test]
+fn every_violation_is_reported_once_in_one_message_per_parameter() {
+    let f = Fmu::new();
+    apply(&f, &Set::R("vehicle.cgToFront", 3.0));
+    apply(&f, &Set::R("body.Ixz", 1500.0));
+    apply(&f, &Set::I("susp.front.spring.tablePoints", 3));
+    assert_eq!(f.exit(), fmi2Error);
+    let records = f.log.records();
+    let per_parameter: Vec<_> = records
+        .iter()
+        .filter(|r| r.category == "logModel" && r.status >= fmi2::types::fmi2Status::fmi2Error)
+        .map(|r| r.message.clone())
+        .collect();
+    assert_eq!(per_parameter.len(), 2, "{per_parameter:?}");
+    assert!(per_parameter[0].starts_with("vehicle.cgToFront = 3: "));
+    assert!(per_parameter[1].starts_with("body.Ixz = 1500: "));
+    assert!(
+        f.errors().contains("2 invalid parameter(s)"),
+        "{}",
+        f.errors()
+    );
+}
