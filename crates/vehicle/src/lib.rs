@@ -137,6 +137,7 @@ impl Vehicle {
         }
         let mut x = vec![0.0; N_STATES];
         self.derived = model::initialise(&self.params, &mut x)?;
+        model::refine_static(&self.params, &mut self.derived, &self.inputs, &mut x)?;
         self.state = x;
         self.time = t0;
         self.solver = Solver::from_params(&self.params.solver);

@@ -757,3 +757,61 @@ pub fn initialise(p: &Params, x: &mut [f64]) -> Result<Derived, String> {
     }
     Ok(d)
 }
+
+/// Newton iterations on the vertical positions (body heave, roll, pitch, unsprung slots and
+/// the pipe air of air springs) until their accelerations vanish: makes the analytic static
+/// state of `initialise` exact for nonlinear (table, unlevelled air) springs and for the
+/// aerodynamic moments at the initial speed. A state that is already balanced is left
+/// untouched. Updates `d.z_static`.
+pub fn refine_static(
+    p: &Params,
+    d: &mut Derived,
+    inp: &Inputs,
+    x: &mut [f64],
+) -> Result<(), String> {
+    use idx::*;
+    let mut pos = vec![Z, ROLL, PITCH, ZU, ZU + 1, ZU + 2, ZU + 3];
+    let mut acc = vec![W, P, Q, WU, WU + 1, WU + 2, WU + 3];
+    for i in 0..4 {
+        if p.susp[corner_axle(i)].spring.kind == SpringKind::Air {
+            pos.push(AIR_W + i);
+            acc.push(AIR_V + i);
+        }
+    }
+    let n = pos.len();
+    let mut e = Eval::default();
+    let mut f0 = vec![0.0; N_STATES];
+    let mut f1 = vec![0.0; N_STATES];
+    let residual = |f: &[f64]| acc.iter().map(|&i| f[i].abs()).fold(0.0, f64::max);
+    for _ in 0..30 {
+        eval(p, d, inp, x, &mut f0, &mut e);
+        let r0 = residual(&f0);
+        if !r0.is_finite() {
+            return Err("static equilibrium: non-finite accelerations at the initial state".into());
+        }
+        if r0 < 1e-10 {
+            d.z_static = x[Z];
+            return Ok(());
+        }
+        let mut jac = nalgebra::DMatrix::<f64>::zeros(n, n);
+        for (c, &j) in pos.iter().enumerate() {
+            let h = 1e-7;
+            let keep = x[j];
+            x[j] = keep + h;
+            eval(p, d, inp, x, &mut f1, &mut e);
+            x[j] = keep;
+            for (r, &i) in acc.iter().enumerate() {
+                jac[(r, c)] = (f1[i] - f0[i]) / h;
+            }
+        }
+        let rhs = nalgebra::DVector::from_iterator(n, acc.iter().map(|&i| -f0[i]));
+        let step = jac
+            .lu()
+            .solve(&rhs)
+            .ok_or("static equilibrium: singular vertical Jacobian")?;
+        for (c, &j) in pos.iter().enumerate() {
+            x[j] += step[c];
+        }
+    }
+    Err("static equilibrium: Newton iteration did not converge in 30 steps (springs too soft for the load?)".into())
+}
