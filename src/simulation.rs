@@ -51,11 +51,14 @@ impl Simulation {
         }
         self.vehicle.inputs = self.external.clone();
         self.vehicle.initialise(t0)?;
-        self.program = Program::start(self.program_params.clone(), self.vehicle.params.initial_speed);
+        self.program = Program::start(
+            self.program_params.clone(),
+            self.vehicle.params.initial_speed,
+        );
         self.grid_start = t0;
         self.grid_index = 0;
-        // Apply the commands at t0 so the outputs show the inputs the first step will use.
-        self.apply_commands(t0, 0.0);
+        // Outputs at a communication point show the inputs in force there.
+        self.apply_commands(t0);
         self.vehicle.refresh_outputs();
         let s = self.sample();
         self.program.observe(&s);
@@ -71,13 +74,20 @@ impl Simulation {
         }
     }
 
-    /// The vehicle's inputs for the step from `t` over `h`: external plus program.
-    fn apply_commands(&mut self, t: f64, h: f64) {
+    fn feedback(&self) -> Feedback {
         let out = &self.vehicle.out;
-        let fb = Feedback { u: out.u, roll_rate: out.roll_rate };
+        Feedback {
+            u: out.u,
+            roll_rate: out.roll_rate,
+        }
+    }
+
+    /// The vehicle's inputs from time `t` on: external plus program.
+    fn apply_commands(&mut self, t: f64) {
+        let fb = self.feedback();
         let plant = self.plant();
         let wheelbase = self.vehicle.params.vehicle.wheelbase;
-        let c = self.program.commands(t, h, fb, &plant, wheelbase);
+        let c = self.program.commands(t, fb, &plant, wheelbase);
         let e = &self.external;
         let inp = &mut self.vehicle.inputs;
         inp.clone_from(e);
@@ -116,12 +126,21 @@ impl Simulation {
         loop {
             let t = self.vehicle.time();
             if t >= t_end - eps {
+                // Outputs at the communication point show the inputs in force there.
+                self.apply_commands(t);
+                self.vehicle.refresh_outputs();
                 return Ok(());
             }
             let next_grid = self.grid_start + (self.grid_index + 1) as f64 * h;
-            let (t_next, on_grid) = if next_grid <= t_end + eps { (next_grid, true) } else { (t_end, false) };
-            self.apply_commands(t, t_next - t);
+            let (t_next, on_grid) = if next_grid <= t_end + eps {
+                (next_grid, true)
+            } else {
+                (t_end, false)
+            };
+            let fb = self.feedback();
+            self.apply_commands(t);
             self.vehicle.advance_to(t_next)?;
+            self.program.advance(t, t_next - t, fb);
             if on_grid {
                 self.grid_index += 1;
             }

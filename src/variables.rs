@@ -30,8 +30,8 @@
 
 use crate::model::Chassis;
 use fmi2::variable::{Accessor, Causality, EnumType, Initial, Variability, Variable};
-use std::sync::OnceLock;
 use manoeuvre::{RoadKind, SpeedMode, SteeringKind};
+use std::sync::OnceLock;
 use tyre::{LawKind, Surface};
 use vehicle::{SolverKind, SpringKind, SuspensionKind};
 
@@ -271,11 +271,31 @@ pub static STEERING_KIND: EnumType = EnumType {
     description: "Built-in steering-wheel program",
     items: &[
         (1, "external", "none: the steering input only"),
-        (2, "step", "ramp at manoeuvre.rate to manoeuvre.amplitude, hold"),
-        (3, "ramp", "steady ramp at manoeuvre.rate (steady-state handling)"),
-        (4, "jTurn", "exponential rise with time constant manoeuvre.tau (truck eq 2.18)"),
-        (5, "fishhook", "NHTSA fishhook: +A, dwell, -A, hold, back to zero at manoeuvre.rate"),
-        (6, "sineWithDwell", "FMVSS 126 sine with dwell at the second peak"),
+        (
+            2,
+            "step",
+            "ramp at manoeuvre.rate to manoeuvre.amplitude, hold",
+        ),
+        (
+            3,
+            "ramp",
+            "steady ramp at manoeuvre.rate (steady-state handling)",
+        ),
+        (
+            4,
+            "jTurn",
+            "exponential rise with time constant manoeuvre.tau (truck eq 2.18)",
+        ),
+        (
+            5,
+            "fishhook",
+            "NHTSA fishhook: +A, dwell, -A, hold, back to zero at manoeuvre.rate",
+        ),
+        (
+            6,
+            "sineWithDwell",
+            "FMVSS 126 sine with dwell at the second peak",
+        ),
         (7, "sineSweep", "sine with linearly rising frequency"),
     ],
 };
@@ -285,7 +305,11 @@ pub static SPEED_MODE: EnumType = EnumType {
     items: &[
         (1, "external", "torques from the inputs only"),
         (2, "hold", "PI control at the initial speed"),
-        (3, "releaseAtStart", "hold until the manoeuvre starts, then release the throttle"),
+        (
+            3,
+            "releaseAtStart",
+            "hold until the manoeuvre starts, then release the throttle",
+        ),
     ],
 };
 pub static ROAD_PROFILE: EnumType = EnumType {
@@ -293,7 +317,11 @@ pub static ROAD_PROFILE: EnumType = EnumType {
     description: "Built-in road profile (added to the road height inputs)",
     items: &[
         (1, "flat", "flat road"),
-        (2, "sine", "sine in time, separate left and right amplitudes"),
+        (
+            2,
+            "sine",
+            "sine in time, separate left and right amplitudes",
+        ),
         (3, "iso8608", "ISO 8608 random road of a class A-H"),
         (4, "bump", "single cosine bump"),
     ],
@@ -453,7 +481,14 @@ fn road_kind(v: i32) -> Result<RoadKind, String> {
 }
 
 /// An Enumeration parameter of the built-in programs.
-fn program_enum(vr: u32, name: &'static str, ty: &'static EnumType, description: &'static str, get: GetI, set: SetI) -> Variable<M> {
+fn program_enum(
+    vr: u32,
+    name: &'static str,
+    ty: &'static EnumType,
+    description: &'static str,
+    get: GetI,
+    set: SetI,
+) -> Variable<M> {
     enum_par(vr, name, ty, description, get, set)
 }
 
@@ -1374,7 +1409,6 @@ macro_rules! corner_params {
     };
 }
 
-#[rustfmt::skip]
 #[rustfmt::skip]
 fn build() -> Vec<Variable<M>> {
     let mut t = vec![

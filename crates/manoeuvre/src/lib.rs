@@ -81,11 +81,11 @@ impl Program {
         }
     }
 
-    /// Commands for the internal step from `t` to `t + h`.
+    /// Commands at time `t`: what the vehicle gets over the next internal step. Calling it
+    /// again at the same `t` with the same feedback gives the same commands.
     pub fn commands(
         &mut self,
         t: f64,
-        h: f64,
         fb: Feedback,
         plant: &SpeedPlant,
         wheelbase: f64,
@@ -94,15 +94,13 @@ impl Program {
         let steering_wheel_angle = p.steering.angle(t, fb.roll_rate, &mut self.steering_state);
         let (drive_torque, brake_torque) = p.speed.torques(
             t,
-            h,
             fb.u,
             self.target_speed,
             p.steering.start_time,
             plant,
-            &mut self.speed_state,
+            &self.speed_state,
         );
         let (road_height, road_height_rate) = self.road.heights(t, self.distance, fb.u, wheelbase);
-        self.distance += fb.u * h;
         Commands {
             steering_wheel_angle,
             drive_torque,
@@ -110,6 +108,21 @@ impl Program {
             road_height,
             road_height_rate,
         }
+    }
+
+    /// Advance the programs' states (speed-error integral, distance travelled) over the
+    /// internal step from `t` to `t + h`, with the feedback at `t`.
+    pub fn advance(&mut self, t: f64, h: f64, fb: Feedback) {
+        let p = &self.params;
+        p.speed.integrate(
+            t,
+            h,
+            fb.u,
+            self.target_speed,
+            p.steering.start_time,
+            &mut self.speed_state,
+        );
+        self.distance += fb.u * h;
     }
 
     /// Sine-with-dwell timing when that program runs.

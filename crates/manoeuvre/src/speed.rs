@@ -87,38 +87,42 @@ pub struct SpeedPlant {
 }
 
 impl SpeedParams {
-    /// Wheel torques `(drive[4], brake[4])` (N m) at time `t`, holding `target` (m/s) from the
-    /// measured forward speed `u`, advancing the integrator by `h` (s). `manoeuvre_start` is the
-    /// time at which `ReleaseAtStart` lets go.
-    #[allow(clippy::too_many_arguments)]
+    /// Whether the controller acts at time `t`.
+    fn active(&self, t: f64, manoeuvre_start: f64) -> bool {
+        match self.mode {
+            SpeedMode::External => false,
+            SpeedMode::Hold => true,
+            SpeedMode::ReleaseAtStart => t < manoeuvre_start,
+        }
+    }
+
+    /// Unclamped and clamped commanded acceleration, m/s^2.
+    fn command(&self, u: f64, target: f64, st: &SpeedState) -> (f64, f64) {
+        let raw = self.kp * (target - u) + self.ki * st.integral;
+        (
+            raw,
+            raw.clamp(-self.max_acceleration, self.max_acceleration),
+        )
+    }
+
+    /// Wheel torques `(drive[4], brake[4])` (N m) at time `t` holding `target` (m/s) from the
+    /// measured forward speed `u`; a pure function of the controller state. `manoeuvre_start`
+    /// is the time at which `ReleaseAtStart` lets go.
     pub fn torques(
         &self,
         t: f64,
-        h: f64,
         u: f64,
         target: f64,
         manoeuvre_start: f64,
         plant: &SpeedPlant,
-        st: &mut SpeedState,
+        st: &SpeedState,
     ) -> ([f64; 4], [f64; 4]) {
-        let active = match self.mode {
-            SpeedMode::External => false,
-            SpeedMode::Hold => true,
-            SpeedMode::ReleaseAtStart => t < manoeuvre_start,
-        };
-        if !active {
-            return ([0.0; 4], [0.0; 4]);
-        }
-        let e = target - u;
-        let raw = self.kp * e + self.ki * st.integral;
-        let acc = raw.clamp(-self.max_acceleration, self.max_acceleration);
-        // Anti-windup: integrate only while the command is not saturated against the error.
-        if raw == acc || raw.signum() != e.signum() {
-            st.integral += e * h;
-        }
-        let force = plant.mass * acc;
         let mut drive = [0.0; 4];
         let mut brake = [0.0; 4];
+        if !self.active(t, manoeuvre_start) {
+            return (drive, brake);
+        }
+        let force = plant.mass * self.command(u, target, st).1;
         if force >= 0.0 {
             let share = [self.front_drive_share, 1.0 - self.front_drive_share];
             for c in 0..4 {
@@ -131,5 +135,26 @@ impl SpeedParams {
             }
         }
         (drive, brake)
+    }
+
+    /// Advance the integral of the speed error over a step `h` (s) that started at `t`.
+    /// Anti-windup: the integral only grows while the command is not saturated against the error.
+    pub fn integrate(
+        &self,
+        t: f64,
+        h: f64,
+        u: f64,
+        target: f64,
+        manoeuvre_start: f64,
+        st: &mut SpeedState,
+    ) {
+        if !self.active(t, manoeuvre_start) {
+            return;
+        }
+        let e = target - u;
+        let (raw, acc) = self.command(u, target, st);
+        if raw == acc || raw.signum() != e.signum() {
+            st.integral += e * h;
+        }
     }
 }

@@ -163,7 +163,8 @@ fn speed_controller_holds_speed_against_drag() {
     let (mut u, h, target) = (20.0f64, 1e-3, 22.22);
     for k in 0..20_000 {
         let t = k as f64 * h;
-        let (drive, brake) = p.torques(t, h, u, target, 1.0, &plant, &mut st);
+        let (drive, brake) = p.torques(t, u, target, 1.0, &plant, &st);
+        p.integrate(t, h, u, target, 1.0, &mut st);
         let force: f64 = drive.iter().sum::<f64>() / 0.3 - brake.iter().sum::<f64>() / 0.3;
         let drag = 0.5 * 1.2 * 0.3 * 2.2 * u * u + 0.012 * 1500.0 * 9.81;
         u += h * (force - drag) / 1500.0;
@@ -175,12 +176,12 @@ fn speed_controller_holds_speed_against_drag() {
     };
     assert_ne!(
         release
-            .torques(0.5, h, 20.0, 22.0, 1.0, &plant, &mut SpeedState::default())
+            .torques(0.5, 20.0, 22.0, 1.0, &plant, &SpeedState::default())
             .0,
         [0.0; 4]
     );
     assert_eq!(
-        release.torques(1.5, h, 20.0, 22.0, 1.0, &plant, &mut SpeedState::default()),
+        release.torques(1.5, 20.0, 22.0, 1.0, &plant, &SpeedState::default()),
         ([0.0; 4], [0.0; 4])
     );
 }
