@@ -758,11 +758,12 @@ pub fn initialise(p: &Params, x: &mut [f64]) -> Result<Derived, String> {
     Ok(d)
 }
 
-/// Newton iterations on the vertical positions (body heave, roll, pitch, unsprung slots and
-/// the pipe air of air springs) until their accelerations vanish: makes the analytic static
-/// state of `initialise` exact for nonlinear (table, unlevelled air) springs and for the
-/// aerodynamic moments at the initial speed. A state that is already balanced is left
-/// untouched. Updates `d.z_static`.
+/// Newton iterations on the vertical positions (body heave and pitch, axle heave or wheel
+/// hop per axle, pipe air of air springs) until their accelerations vanish: makes the
+/// analytic static state of `initialise` exact for nonlinear (table, unlevelled air) springs
+/// and for the aerodynamic pitch moment at the initial speed. Left and right move together,
+/// so the state stays exactly mirror-symmetric (the equilibrium is for a flat road). A state
+/// that is already balanced is left untouched. Updates `d.z_static`.
 pub fn refine_static(
     p: &Params,
     d: &mut Derived,
@@ -770,22 +771,28 @@ pub fn refine_static(
     x: &mut [f64],
 ) -> Result<(), String> {
     use idx::*;
-    let mut pos = vec![Z, ROLL, PITCH, ZU, ZU + 1, ZU + 2, ZU + 3];
-    let mut acc = vec![W, P, Q, WU, WU + 1, WU + 2, WU + 3];
-    for i in 0..4 {
-        if p.susp[corner_axle(i)].spring.kind == SpringKind::Air {
-            pos.push(AIR_W + i);
-            acc.push(AIR_V + i);
+    // (states moved together, acceleration that must vanish)
+    let mut unknowns: Vec<(Vec<usize>, usize)> = vec![(vec![Z], W), (vec![PITCH], Q)];
+    for k in 0..2 {
+        let (l, r) = (2 * k, 2 * k + 1);
+        match p.susp[k].kind {
+            SuspensionKind::Independent => unknowns.push((vec![ZU + l, ZU + r], WU + l)),
+            SuspensionKind::SolidAxle => unknowns.push((vec![ZU + l], WU + l)),
+        }
+        if p.susp[k].spring.kind == SpringKind::Air {
+            unknowns.push((vec![AIR_W + l, AIR_W + r], AIR_V + l));
         }
     }
-    let n = pos.len();
+    let n = unknowns.len();
     let mut e = Eval::default();
     let mut f0 = vec![0.0; N_STATES];
     let mut f1 = vec![0.0; N_STATES];
-    let residual = |f: &[f64]| acc.iter().map(|&i| f[i].abs()).fold(0.0, f64::max);
     for _ in 0..30 {
         eval(p, d, inp, x, &mut f0, &mut e);
-        let r0 = residual(&f0);
+        let r0 = unknowns
+            .iter()
+            .map(|(_, a)| f0[*a].abs())
+            .fold(0.0, f64::max);
         if !r0.is_finite() {
             return Err("static equilibrium: non-finite accelerations at the initial state".into());
         }
@@ -794,23 +801,30 @@ pub fn refine_static(
             return Ok(());
         }
         let mut jac = nalgebra::DMatrix::<f64>::zeros(n, n);
-        for (c, &j) in pos.iter().enumerate() {
+        for (c, (states, _)) in unknowns.iter().enumerate() {
             let h = 1e-7;
-            let keep = x[j];
-            x[j] = keep + h;
+            let keep = x[states[0]];
+            for &j in states {
+                x[j] = keep + h;
+            }
             eval(p, d, inp, x, &mut f1, &mut e);
-            x[j] = keep;
-            for (r, &i) in acc.iter().enumerate() {
-                jac[(r, c)] = (f1[i] - f0[i]) / h;
+            for &j in states {
+                x[j] = keep;
+            }
+            for (r, (_, a)) in unknowns.iter().enumerate() {
+                jac[(r, c)] = (f1[*a] - f0[*a]) / h;
             }
         }
-        let rhs = nalgebra::DVector::from_iterator(n, acc.iter().map(|&i| -f0[i]));
+        let rhs = nalgebra::DVector::from_iterator(n, unknowns.iter().map(|(_, a)| -f0[*a]));
         let step = jac
             .lu()
             .solve(&rhs)
             .ok_or("static equilibrium: singular vertical Jacobian")?;
-        for (c, &j) in pos.iter().enumerate() {
-            x[j] += step[c];
+        for (c, (states, _)) in unknowns.iter().enumerate() {
+            let v = x[states[0]] + step[c];
+            for &j in states {
+                x[j] = v;
+            }
         }
     }
     Err("static equilibrium: Newton iteration did not converge in 30 steps (springs too soft for the load?)".into())
