@@ -45,10 +45,18 @@ fn rhs_full_vehicle(c: &mut Criterion) {
 }
 
 fn step_1ms_rk4(c: &mut Criterion) {
+    // Every iteration steps from the same cornering state (the model is time-invariant with
+    // constant inputs), so the figure is for a car at 20 m/s in a turn, not one that has
+    // coasted to a stop over the benchmark's many iterations.
     let mut v = cornering_vehicle();
+    let x0 = v.state().to_vec();
+    let mut t = v.time();
     c.bench_function("step_1ms_rk4", |b| {
         b.iter(|| {
-            let t = v.time() + 0.001;
+            if let Err(e) = v.set_state(&x0) {
+                panic!("{e}");
+            }
+            t += 0.001;
             let _ = black_box(v.advance_to(t));
         })
     });

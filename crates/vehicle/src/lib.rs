@@ -27,7 +27,7 @@ pub use params::*;
 use solver::{DormandPrince, Integrator, Rk4, SolverError};
 
 /// Why `advance_to` stopped. The vehicle keeps the last good state and time.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum SimError {
     /// `advance_to` before a successful `initialise`.
     NotInitialised,
