@@ -193,6 +193,7 @@ impl Vehicle {
                 time,
             }) => Err(SimError::RollLimit { time, roll, limit }),
             Err(SolverError::StepTooSmall { time }) => Err(SimError::StepTooSmall { time }),
+            Err(SolverError::NonFinite { time }) => Err(SimError::NonFinite { time }),
         }
     }
 

@@ -19,6 +19,9 @@ pub enum SolverError<E> {
     Rejected { error: E, time: f64 },
     /// The adaptive step fell below the smallest meaningful step at `time`.
     StepTooSmall { time: f64 },
+    /// The right-hand side is not finite at the accepted state at `time` (the adaptive
+    /// solver cannot shrink its way out of that).
+    NonFinite { time: f64 },
 }
 
 /// An integrator that advances `x` from `*t` to `t_end` and calls `check` after each
@@ -216,6 +219,9 @@ impl Integrator for DormandPrince {
         // k1 is recomputed at the start of every call: the inputs may have changed.
         sys.rhs(*t, x, k1);
         loop {
+            if !k1.iter().all(|v| v.is_finite()) {
+                return Err(SolverError::NonFinite { time: *t });
+            }
             let remaining = t_end - *t;
             if remaining <= 1e-12 * t_end.abs().max(1.0) {
                 *t = t_end;

@@ -1,0 +1,86 @@
+//! Validation messages name the FMI parameter, value and rule; typed errors keep the last
+//! good state and time.
+mod common;
+
+use vehicle::{Params, SimError, SolverKind, Vehicle};
+
+#[test]
+fn validation_names_each_bad_parameter() {
+    let mut p = Params::default();
+    p.vehicle.mass = -1.0;
+    p.susp[1].spring.rate = f64::NAN;
+    p.steer.ackermann = 1.5;
+    p.vehicle.cg_to_front = 3.0;
+    let v = Vehicle::new(p.clone());
+    let msgs = v.validate();
+    for m in &msgs {
+        println!("{m}");
+    }
+    for name in [
+        "vehicle.mass = -1",
+        "susp.rear.springRate = NaN",
+        "steer.ackermann = 1.5",
+        "vehicle.cgToFront = 3",
+    ] {
+        assert!(
+            msgs.iter().any(|m| m.starts_with(name)),
+            "no message for {name}"
+        );
+    }
+    let mut v = Vehicle::new(p);
+    assert!(v.initialise(0.0).is_err());
+    assert_eq!(v.advance_to(1.0), Err(SimError::NotInitialised));
+    assert!(Vehicle::new(Params::default()).validate().is_empty());
+}
+
+#[test]
+fn non_finite_input_is_rejected_and_the_last_good_state_kept() {
+    for kind in [SolverKind::Rk4, SolverKind::DormandPrince] {
+        let mut p = Params {
+            initial_speed: 10.0,
+            ..Default::default()
+        };
+        p.solver.kind = kind;
+        let mut v = common::init(p);
+        v.advance_to(0.5).expect("good part");
+        let x = v.state().to_vec();
+        let out = v.out.clone();
+        v.inputs.drive_torque[0] = f64::NAN;
+        let r = v.advance_to(0.6);
+        println!("{kind:?}: {r:?}");
+        assert_eq!(r, Err(SimError::NonFinite { time: 0.5 }));
+        assert_eq!(v.time(), 0.5);
+        assert_eq!(v.state(), &x[..]);
+        // Outputs show the last good state (recomputed with the current, bad, inputs only
+        // where they enter directly).
+        assert_eq!(v.out.x, out.x);
+        assert_eq!(
+            v.advance_to(0.4),
+            Err(SimError::TimeBackwards {
+                time: 0.5,
+                t_end: 0.4
+            })
+        );
+        // With a good input again it continues.
+        v.inputs.drive_torque[0] = 0.0;
+        v.advance_to(0.6).expect("recovers");
+        assert_eq!(v.time(), 0.6);
+    }
+}
+
+#[test]
+fn a_copied_vehicle_continues_identically() {
+    let p = Params {
+        initial_speed: 15.0,
+        ..Default::default()
+    };
+    let mut a = common::init(p);
+    a.inputs.steering_wheel_angle = 0.3;
+    a.advance_to(1.0).expect("run");
+    // A copy (what the FMU's get/set state holds) continues bit-identically.
+    let mut b = a.clone();
+    a.advance_to(2.0).expect("a");
+    b.advance_to(2.0).expect("b");
+    assert_eq!(a.state(), b.state());
+    assert_eq!(a.out, b.out);
+}
