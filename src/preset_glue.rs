@@ -576,3 +576,53 @@ pub fn preset_file(preset: Preset) -> String {
     }
     vehicle_file::write(&pairs)
 }
+
+/// JSON Schema (draft 07) of the vehicle files, from the table: one property per key a
+/// file may set, with its type, range or items, unit and description. Shipped as
+/// `resources/vehicles/vehicle.schema.json` so editors can check files.
+pub fn json_schema() -> String {
+    let table = Chassis::variables();
+    let q = vehicle_file::quote;
+    let enum_of = |ty: &EnumType| {
+        let items: Vec<String> = ty.items.iter().map(|(_, n, _)| q(n)).collect();
+        format!("\"enum\": [{}]", items.join(", "))
+    };
+    let mut props = vec![format!(
+        "    {}: {{ {}, \"description\": {} }}",
+        q("vehicle.preset"),
+        enum_of(&VEHICLE_PRESET),
+        q("preset the file builds on (unless vehicle.preset is set through FMI)")
+    )];
+    for v in table
+        .iter()
+        .filter(|v| is_settable_parameter(v) && is_file_key(v.name))
+    {
+        let unit = v.unit.map_or(String::new(), |u| format!(" [{u}]"));
+        let desc = q(&format!("{}{unit}", v.description));
+        let range = |kind: &str| {
+            let mut s = format!("\"type\": \"{kind}\"");
+            if let Some(lo) = v.min {
+                s.push_str(&format!(", \"minimum\": {lo}"));
+            }
+            if let Some(hi) = v.max {
+                s.push_str(&format!(", \"maximum\": {hi}"));
+            }
+            s
+        };
+        let ty = match &v.accessor {
+            Accessor::Real { .. } => range("number"),
+            Accessor::Integer { .. } => range("integer"),
+            Accessor::Enumeration { ty, .. } => enum_of(ty),
+            Accessor::Boolean { .. } => "\"type\": \"boolean\"".to_owned(),
+            Accessor::String { .. } => "\"type\": \"string\"".to_owned(),
+        };
+        props.push(format!(
+            "    {}: {{ {ty}, \"description\": {desc} }}",
+            q(v.name)
+        ));
+    }
+    format!(
+        "{{\n  \"$schema\": \"http://json-schema.org/draft-07/schema#\",\n  \"title\": \"Chassis.fmu vehicle file\",\n  \"description\": \"Keys are FMI parameter names (docs/parameters.md); keys starting with $ are comments\",\n  \"type\": \"object\",\n  \"patternProperties\": {{ \"^\\\\$\": {{}} }},\n  \"additionalProperties\": false,\n  \"properties\": {{\n{}\n  }}\n}}\n",
+        props.join(",\n")
+    )
+}

@@ -39,6 +39,30 @@ fn shipped_vehicle_files_are_the_presets() {
 }
 
 #[test]
+fn shipped_json_schema_is_the_table() {
+    let want = chassis::preset_glue::json_schema();
+    let path = resources().join("vehicles").join("vehicle.schema.json");
+    if std::env::var_os("CHASSIS_WRITE_VEHICLE_FILES").is_some() {
+        std::fs::write(&path, &want).unwrap();
+    }
+    let got = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        got == want,
+        "{} is stale: rerun with CHASSIS_WRITE_VEHICLE_FILES=1",
+        path.display()
+    );
+    // The schema itself is valid JSON for the reader's purposes where flat, and names
+    // every key of the shipped files.
+    for p in Preset::ALL {
+        for e in parse(&preset_file(p)).unwrap() {
+            if !e.key.starts_with('$') {
+                assert!(want.contains(&format!("\"{}\": {{", e.key)), "{}", e.key);
+            }
+        }
+    }
+}
+
+#[test]
 fn each_shipped_file_gives_the_same_parameters_as_its_preset() {
     for p in Preset::ALL {
         let by_preset = Fmu::new();

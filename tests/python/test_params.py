@@ -79,3 +79,18 @@ def test_bad_vehicle_file_is_refused_with_a_message(fmu_path, tmp_path):
     text = "\n".join(messages)
     assert str(bad) in text
     assert 'key "steer.ratio": 120 is outside the allowed range [1, 100]' in text
+
+
+def test_shipped_vehicle_files_satisfy_the_shipped_json_schema(fmu_path):
+    import json
+    import zipfile
+
+    jsonschema = pytest.importorskip("jsonschema")
+    with zipfile.ZipFile(fmu_path) as z:
+        schema = json.loads(z.read("resources/vehicles/vehicle.schema.json"))
+        for name in PRESETS:
+            jsonschema.validate(json.loads(z.read(f"resources/vehicles/{name}.json")), schema)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({"vehicle.mass": 0.5}, schema)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({"vehicle.masss": 1500}, schema)
