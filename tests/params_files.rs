@@ -20,39 +20,35 @@ fn shipped(p: Preset) -> std::path::PathBuf {
         .join(format!("{}.json", p.name()))
 }
 
+/// Asserts the committed file at `path` is `want` (writes it first on request).
+fn assert_generated(path: &std::path::Path, want: &str) {
+    if std::env::var_os("CHASSIS_WRITE_VEHICLE_FILES").is_some() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, want).unwrap();
+    }
+    let got = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        got == want,
+        "{} is stale: rerun with CHASSIS_WRITE_VEHICLE_FILES=1",
+        path.display()
+    );
+}
+
 #[test]
 fn shipped_vehicle_files_are_the_presets() {
     for p in Preset::ALL {
-        let want = preset_file(p);
-        let path = shipped(p);
-        if std::env::var_os("CHASSIS_WRITE_VEHICLE_FILES").is_some() {
-            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-            std::fs::write(&path, &want).unwrap();
-        }
-        let got = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            got == want,
-            "{} is stale: rerun with CHASSIS_WRITE_VEHICLE_FILES=1",
-            path.display()
-        );
+        assert_generated(&shipped(p), &preset_file(p));
     }
 }
 
 #[test]
 fn shipped_json_schema_is_the_table() {
     let want = chassis::preset_glue::json_schema();
-    let path = resources().join("vehicles").join("vehicle.schema.json");
-    if std::env::var_os("CHASSIS_WRITE_VEHICLE_FILES").is_some() {
-        std::fs::write(&path, &want).unwrap();
-    }
-    let got = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(
-        got == want,
-        "{} is stale: rerun with CHASSIS_WRITE_VEHICLE_FILES=1",
-        path.display()
+    assert_generated(
+        &resources().join("vehicles").join("vehicle.schema.json"),
+        &want,
     );
-    // The schema itself is valid JSON for the reader's purposes where flat, and names
-    // every key of the shipped files.
+    // It names every key of the shipped files (fmpy's test validates them with jsonschema).
     for p in Preset::ALL {
         for e in parse(&preset_file(p)).unwrap() {
             if !e.key.starts_with('$') {
