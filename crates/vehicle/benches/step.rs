@@ -44,28 +44,37 @@ fn rhs_full_vehicle(c: &mut Criterion) {
     });
 }
 
-fn step_1ms_rk4(c: &mut Criterion) {
-    // Every iteration steps from the same cornering state (the model is time-invariant with
-    // constant inputs), so the figure is for a car at 20 m/s in a turn, not one that has
-    // coasted to a stop over the benchmark's many iterations.
+/// `advance_to(t + dt)` from the same cornering state every iteration (the model is
+/// time-invariant with constant inputs), so the figure is for a car at 20 m/s in a turn, not
+/// one that has coasted to a stop over the benchmark's many iterations.
+fn advance_from_cornering(c: &mut Criterion, name: &str, dt: f64) {
     let mut v = cornering_vehicle();
     let x0 = v.state().to_vec();
     let mut t = v.time();
-    c.bench_function("step_1ms_rk4", |b| {
+    c.bench_function(name, |b| {
         b.iter(|| {
             if let Err(e) = v.set_state(&x0) {
                 panic!("{e}");
             }
-            t += 0.001;
+            t += dt;
             let _ = black_box(v.advance_to(t));
         })
     });
+}
+
+fn step_1ms_rk4(c: &mut Criterion) {
+    advance_from_cornering(c, "step_1ms_rk4", 0.001);
+}
+
+fn advance_10ms_rk4(c: &mut Criterion) {
+    advance_from_cornering(c, "advance_10ms_rk4", 0.01);
 }
 
 criterion_group!(
     benches,
     rhs_full_vehicle,
     rhs_full_vehicle_linear_tyres,
-    step_1ms_rk4
+    step_1ms_rk4,
+    advance_10ms_rk4
 );
 criterion_main!(benches);
