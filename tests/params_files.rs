@@ -3,7 +3,7 @@
 //! names the file, the key and the allowed range.
 //!
 //! `CHASSIS_WRITE_VEHICLE_FILES=1 cargo test -p chassis --test params_files` rewrites
-//! `resources/vehicles/*.json` from the presets.
+//! `resources/vehicles/*.json` and the schema (then run again: the other tests read them).
 
 #[path = "params_common.rs"]
 mod common;

@@ -214,8 +214,9 @@ pub fn truck() -> Params {
     p.vehicle.mass = 2985.0;
     p.vehicle.wheelbase = 2.585;
     p.vehicle.gravity = 9.81;
-    // Assumed: loaded light truck, the paper estimates it "from the mass distribution".
-    p.vehicle.cg_height = 0.95;
+    // Assumed (the paper estimates it "from the mass distribution"): chosen so that the
+    // J-turn of the paper (120 deg, tau 0.2 s) gives its LTR_max 0.922 at 40 km/h (Fig 5).
+    p.vehicle.cg_height = 0.75;
     p.body.ixx = 1513.0;
     p.body.iyy = 6514.0;
     p.body.izz = 6335.0;
