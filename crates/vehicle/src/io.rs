@@ -119,7 +119,9 @@ pub struct Outputs {
     pub eta: [f64; 4],
     /// Largest eta of the four wheels [`tyre.etaMax`].
     pub eta_max: f64,
-    /// Suspension travel, compression positive, from the static position, m [`susp.<c>.travel`].
+    /// Suspension travel, compression positive, m, from the design position (the static
+    /// position for linear, progressive and levelled air springs; table and unlevelled air
+    /// springs rest at their static deflection) [`susp.<c>.travel`].
     pub susp_travel: [f64; 4],
     /// Spring force including preload and stops, N, compression positive [`susp.<c>.springForce`].
     pub spring_force: [f64; 4],
