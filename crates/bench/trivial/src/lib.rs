@@ -1,0 +1,154 @@
+//! Trivial.fmu: the smallest model the generic `fmi2` crate can wrap, `y = u` with one Real
+//! input and one Real output. It exists to measure an importer's own cost per step (the
+//! floor under any FMU) and to show that the FMI layer wraps a second model unchanged.
+
+// The exported C symbols are the Chassis FMU's own exports file, compiled a second time
+// with `crate::Chassis` naming this model: both FMUs export exactly the same forwarding layer.
+#[path = "../../../../src/fmi2_exports.rs"]
+mod fmi2_exports;
+use Trivial as Chassis;
+
+use fmi2::model::{DefaultExperiment, InstantiateContext, Log, Model, StepError};
+use fmi2::variable::{Accessor, Causality, EnumType, Initial, Unit, Variability, Variable};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// The model: time, one input, one output.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Trivial {
+    time: f64,
+    u: f64,
+    y: f64,
+}
+
+fn build() -> Vec<Variable<Trivial>> {
+    vec![
+        Variable {
+            vr: 0,
+            name: "time",
+            causality: Causality::Independent,
+            variability: Variability::Continuous,
+            initial: None,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "Simulation time",
+            accessor: Accessor::Real {
+                get: |m| m.time,
+                set: None,
+            },
+        },
+        Variable {
+            vr: 1,
+            name: "u",
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "Input",
+            accessor: Accessor::Real {
+                get: |m| m.u,
+                set: Some(|m, v| {
+                    m.u = v;
+                    Ok(())
+                }),
+            },
+        },
+        Variable {
+            vr: 2,
+            name: "y",
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "Output, the input at the last communication point",
+            accessor: Accessor::Real {
+                get: |m| m.y,
+                set: None,
+            },
+        },
+    ]
+}
+
+static TABLE: OnceLock<Vec<Variable<Trivial>>> = OnceLock::new();
+
+impl Model for Trivial {
+    const MODEL_NAME: &'static str = "Trivial";
+    const MODEL_IDENTIFIER: &'static str = "Trivial";
+    const DESCRIPTION: &'static str = "y = u: the floor for importer-overhead benchmarks";
+    const VERSION: &'static str = env!("CARGO_PKG_VERSION");
+    const AUTHOR: &'static str = "Chassis.fmu project";
+
+    fn variables() -> &'static [Variable<Self>] {
+        TABLE.get_or_init(build)
+    }
+
+    fn units() -> &'static [Unit] {
+        &[]
+    }
+
+    fn enum_types() -> &'static [&'static EnumType] {
+        &[]
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            tolerance: 1e-6,
+            step_size: 0.001,
+        }
+    }
+
+    fn new(_ctx: &InstantiateContext) -> Self {
+        Trivial::default()
+    }
+
+    fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64, _stop: Option<f64>) {
+        self.time = start_time;
+    }
+
+    fn exit_initialization(&mut self, _log: &mut dyn Log) -> Result<(), String> {
+        self.y = self.u;
+        Ok(())
+    }
+
+    fn after_set(&mut self) {
+        self.y = self.u;
+    }
+
+    fn do_step(
+        &mut self,
+        current_time: f64,
+        step: f64,
+        _log: &mut dyn Log,
+    ) -> Result<(), StepError> {
+        self.time = current_time + step;
+        self.y = self.u;
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.time
+    }
+}
+
+/// The generated `modelDescription.xml`.
+pub fn model_description_xml() -> String {
+    fmi2::description::model_description::<Trivial>()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn table_is_consistent() {
+        assert!(fmi2::check_table::<super::Trivial>().is_empty());
+    }
+}
