@@ -1,6 +1,7 @@
 //! One RHS evaluation and one 1 ms RK4 step of the full default vehicle in a steady turn.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use std::time::{Duration, Instant};
 use vehicle::{Params, Vehicle, N_STATES};
 
 fn cornering_vehicle_with(law: tyre::LawKind) -> Vehicle {
@@ -44,20 +45,29 @@ fn rhs_full_vehicle(c: &mut Criterion) {
     });
 }
 
-/// `advance_to(t + dt)` from the same cornering state every iteration (the model is
-/// time-invariant with constant inputs), so the figure is for a car at 20 m/s in a turn, not
-/// one that has coasted to a stop over the benchmark's many iterations.
+/// Consecutive `advance_to(t + dt)` calls, as an importer makes them, in runs of one
+/// simulated second from the same cornering state (cloned outside the timing), so the
+/// figure is for a car at 20 m/s in a turn, not one that has coasted to a stop over the
+/// benchmark's many iterations. Reported per call.
 fn advance_from_cornering(c: &mut Criterion, name: &str, dt: f64) {
-    let mut v = cornering_vehicle();
-    let x0 = v.state().to_vec();
-    let mut t = v.time();
+    let base = cornering_vehicle();
+    let run = (1.0 / dt).round() as u64;
     c.bench_function(name, |b| {
-        b.iter(|| {
-            if let Err(e) = v.set_state(&x0) {
-                panic!("{e}");
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            let mut done = 0;
+            while done < iters {
+                let mut v = base.clone();
+                let t0 = v.time();
+                let n = (iters - done).min(run);
+                let start = Instant::now();
+                for i in 1..=n {
+                    let _ = black_box(v.advance_to(t0 + i as f64 * dt));
+                }
+                total += start.elapsed();
+                done += n;
             }
-            t += dt;
-            let _ = black_box(v.advance_to(t));
+            total
         })
     });
 }

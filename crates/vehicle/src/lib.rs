@@ -98,8 +98,12 @@ pub struct Vehicle {
     solver: Solver,
     #[serde(skip)]
     eval: model::Eval,
+    /// `f(state)` from the last output refresh, with the inputs and parameters it was
+    /// computed with: the first RK4 stage of the next `advance_to` when they are unchanged.
     #[serde(skip)]
     dx: Vec<f64>,
+    #[serde(skip)]
+    dx_for: Option<(Inputs, Params)>,
 }
 
 impl Vehicle {
@@ -116,6 +120,7 @@ impl Vehicle {
             solver,
             eval: model::Eval::default(),
             dx: vec![0.0; N_STATES],
+            dx_for: None,
         }
     }
 
@@ -169,6 +174,12 @@ impl Vehicle {
             }
             Ok(())
         };
+        let cached = match &self.dx_for {
+            Some((i, p)) if *i == self.inputs && *p == self.params && self.dx.len() == N_STATES => {
+                Some(&self.dx[..])
+            }
+            _ => None,
+        };
         let mut sys = model::Rhs {
             p: &self.params,
             d: &self.derived,
@@ -176,10 +187,22 @@ impl Vehicle {
             e: &mut self.eval,
         };
         let res = match &mut self.solver {
-            Solver::Rk4(s) => s.integrate(&mut sys, &mut self.time, &mut self.state, t_end, check),
-            Solver::DormandPrince(s) => {
-                s.integrate(&mut sys, &mut self.time, &mut self.state, t_end, check)
-            }
+            Solver::Rk4(s) => s.integrate_from(
+                &mut sys,
+                &mut self.time,
+                &mut self.state,
+                t_end,
+                check,
+                cached,
+            ),
+            Solver::DormandPrince(s) => s.integrate_from(
+                &mut sys,
+                &mut self.time,
+                &mut self.state,
+                t_end,
+                check,
+                cached,
+            ),
         };
         self.refresh_outputs();
         match res {
@@ -213,6 +236,7 @@ impl Vehicle {
             return Err(format!("state length {} != {N_STATES}", x.len()));
         }
         self.state.copy_from_slice(x);
+        self.dx_for = None;
         Ok(())
     }
 
@@ -240,6 +264,7 @@ impl Vehicle {
             &mut self.dx,
             &mut self.eval,
         );
+        self.dx_for = Some((self.inputs.clone(), self.params.clone()));
         let x = &self.state;
         let e = &self.eval;
         let o = &mut self.out;

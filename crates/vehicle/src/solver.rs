@@ -28,6 +28,19 @@ pub enum SolverError<E> {
 /// accepted substep (with the new time and state). If `check` fails, `x` and `*t` are
 /// restored to the previous accepted substep.
 pub trait Integrator {
+    /// As [`Integrator::integrate`], with `first_rate` the derivative `f(t, x)` at the start
+    /// if the caller already has it (saves one evaluation; must be exactly what `sys` would
+    /// return, so results do not depend on whether it is given).
+    fn integrate_from<S: OdeSystem, E, C: FnMut(f64, &[f64]) -> Result<(), E>>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        x: &mut [f64],
+        t_end: f64,
+        check: C,
+        first_rate: Option<&[f64]>,
+    ) -> Result<(), SolverError<E>>;
+
     fn integrate<S: OdeSystem, E, C: FnMut(f64, &[f64]) -> Result<(), E>>(
         &mut self,
         sys: &mut S,
@@ -35,7 +48,9 @@ pub trait Integrator {
         x: &mut [f64],
         t_end: f64,
         check: C,
-    ) -> Result<(), SolverError<E>>;
+    ) -> Result<(), SolverError<E>> {
+        self.integrate_from(sys, t, x, t_end, check, None)
+    }
 }
 
 fn ensure(buf: &mut Vec<f64>, len: usize) {
@@ -65,13 +80,14 @@ impl Rk4 {
 }
 
 impl Integrator for Rk4 {
-    fn integrate<S: OdeSystem, E, C: FnMut(f64, &[f64]) -> Result<(), E>>(
+    fn integrate_from<S: OdeSystem, E, C: FnMut(f64, &[f64]) -> Result<(), E>>(
         &mut self,
         sys: &mut S,
         t: &mut f64,
         x: &mut [f64],
         t_end: f64,
         mut check: C,
+        first_rate: Option<&[f64]>,
     ) -> Result<(), SolverError<E>> {
         let n = x.len();
         ensure(&mut self.scratch, 6 * n);
@@ -95,7 +111,10 @@ impl Integrator for Rk4 {
             };
             let h = tb - ta;
             backup.copy_from_slice(x);
-            sys.rhs(ta, x, k1);
+            match first_rate {
+                Some(f) if i == 0 && f.len() == n => k1.copy_from_slice(f),
+                _ => sys.rhs(ta, x, k1),
+            }
             for j in 0..n {
                 tmp[j] = x[j] + 0.5 * h * k1[j];
             }
@@ -189,13 +208,14 @@ impl DormandPrince {
 }
 
 impl Integrator for DormandPrince {
-    fn integrate<S: OdeSystem, E, C: FnMut(f64, &[f64]) -> Result<(), E>>(
+    fn integrate_from<S: OdeSystem, E, C: FnMut(f64, &[f64]) -> Result<(), E>>(
         &mut self,
         sys: &mut S,
         t: &mut f64,
         x: &mut [f64],
         t_end: f64,
         mut check: C,
+        first_rate: Option<&[f64]>,
     ) -> Result<(), SolverError<E>> {
         let n = x.len();
         ensure(&mut self.scratch, 9 * n);
@@ -216,8 +236,11 @@ impl Integrator for DormandPrince {
             0.1 * self.max_step
         };
         h = h.min(self.max_step);
-        // k1 is recomputed at the start of every call: the inputs may have changed.
-        sys.rhs(*t, x, k1);
+        // k1 at the start of every call, not the last call's k7: the inputs may have changed.
+        match first_rate {
+            Some(f) if f.len() == n => k1.copy_from_slice(f),
+            _ => sys.rhs(*t, x, k1),
+        }
         loop {
             if !k1.iter().all(|v| v.is_finite()) {
                 return Err(SolverError::NonFinite { time: *t });
