@@ -80,6 +80,23 @@ impl Solver {
     }
 }
 
+impl Integrator for Solver {
+    fn integrate_from<S: solver::OdeSystem, E, C: FnMut(f64, &[f64]) -> Result<(), E>>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        x: &mut [f64],
+        t_end: f64,
+        check: C,
+        first_rate: Option<&[f64]>,
+    ) -> Result<(), SolverError<E>> {
+        match self {
+            Solver::Rk4(s) => s.integrate_from(sys, t, x, t_end, check, first_rate),
+            Solver::DormandPrince(s) => s.integrate_from(sys, t, x, t_end, check, first_rate),
+        }
+    }
+}
+
 enum Reject {
     NonFinite,
     Roll(f64),
@@ -186,24 +203,14 @@ impl Vehicle {
             inp: &self.inputs,
             e: &mut self.eval,
         };
-        let res = match &mut self.solver {
-            Solver::Rk4(s) => s.integrate_from(
-                &mut sys,
-                &mut self.time,
-                &mut self.state,
-                t_end,
-                check,
-                cached,
-            ),
-            Solver::DormandPrince(s) => s.integrate_from(
-                &mut sys,
-                &mut self.time,
-                &mut self.state,
-                t_end,
-                check,
-                cached,
-            ),
-        };
+        let res = self.solver.integrate_from(
+            &mut sys,
+            &mut self.time,
+            &mut self.state,
+            t_end,
+            check,
+            cached,
+        );
         self.refresh_outputs();
         match res {
             Ok(()) => Ok(()),
