@@ -10,7 +10,7 @@ use vehicle::{Params, SolverKind, Vehicle};
 struct Key([f64; 6]);
 
 /// Severe sine steer (90 deg at the steering wheel, 0.5 Hz) at 25 m/s on the default Magic
-/// Formula car, with braking from 6 s; inputs change every `dt_input`.
+/// Formula car, with braking from 6 s (or a step steer at 1 s when `step_steer`).
 fn manoeuvre(p: Params, comm: f64, step_steer: bool) -> Key {
     let mut p = p;
     p.initial_speed = 25.0;
