@@ -173,25 +173,25 @@ pub fn inertia_offsets(p: &Params) -> [f64; 3] {
     [ix, iy, iz]
 }
 
-/// Axle cornering stiffness of axle `k` at the static corner loads: central difference of
-/// the selected tyre law at +-1e-4 rad, N/rad.
-fn axle_cornering_stiffness(p: &Params, k: usize, corner_load: &[f64; 4]) -> f64 {
-    let da = 1e-4;
-    let mut c = 0.0;
+/// Slope `dF_y` of the two tyres of axle `k` at the static corner loads with respect to the
+/// input that `set` varies (slip angle: cornering stiffness; camber: camber stiffness):
+/// central difference of the selected tyre law at +-1e-4 rad, N/rad.
+fn axle_slope(p: &Params, k: usize, corner_load: &[f64; 4], set: fn(&mut TyreInput, f64)) -> f64 {
+    let h = 1e-4;
+    let mut dfy = 0.0;
     for i in [2 * k, 2 * k + 1] {
-        let f = |alpha: f64| {
-            p.tyre[k]
-                .forces(&TyreInput {
-                    fz: corner_load[i],
-                    alpha,
-                    surface: p.surface[i],
-                    ..Default::default()
-                })
-                .fy
+        let f = |x: f64| {
+            let mut input = TyreInput {
+                fz: corner_load[i],
+                surface: p.surface[i],
+                ..Default::default()
+            };
+            set(&mut input, x);
+            p.tyre[k].forces(&input)
         };
-        c += (f(da) - f(-da)) / (2.0 * da);
+        dfy += (f(h).fy - f(-h).fy) / (2.0 * h);
     }
-    c
+    dfy
 }
 
 /// Roll gradient, rad per m/s^2, for the suspension roll stiffnesses `ks` (body against
@@ -203,6 +203,12 @@ fn axle_cornering_stiffness(p: &Params, k: usize, corner_load: &[f64; 4]) -> f64
 /// `m_s h' / (K_phi - m_s g h')` for rigid tyres. Infinite when the body is statically
 /// unstable in roll.
 fn roll_gradient_for(p: &Params, split: &MassSplit, ks: [f64; 2]) -> f64 {
+    roll_response(p, split, ks).0
+}
+
+/// Roll gradient (see [`roll_gradient_for`]) and the axles' roll on their tyres per unit
+/// lateral acceleration, `(M_k + A_k a_y) / K_t` with `M_k = K_k (phi - A_k a_y / K_t)`.
+fn roll_response(p: &Params, split: &MassSplit, ks: [f64; 2]) -> (f64, [f64; 2]) {
     let l = p.vehicle.wheelbase;
     let g = p.vehicle.gravity;
     let (a_s, b_s) = (split.a_s, l - split.a_s);
@@ -212,18 +218,21 @@ fn roll_gradient_for(p: &Params, split: &MassSplit, ks: [f64; 2]) -> f64 {
     let m_s_axle = [split.m_s * b_s / l, split.m_s * a_s / l];
     let mut num = split.m_s * hp;
     let mut den = -split.m_s * g * hp;
+    let mut terms = [(0.0, 0.0, 0.0); 2];
     for k in 0..2 {
         let kt = tyre_roll_stiffness(p, k);
         let kk = ks[k] * kt / (ks[k] + kt);
         let a_k = m_s_axle[k] * rc[k] + split.m_u_axle[k] * p.wheel[k].unloaded_radius;
         num += kk / kt * a_k;
         den += kk;
+        terms[k] = (kk, kt, a_k);
     }
-    if den > 0.0 {
-        num / den
-    } else {
-        f64::INFINITY
+    if !(den > 0.0) {
+        return (f64::INFINITY, [f64::INFINITY; 2]);
     }
+    let phi = num / den;
+    let axle = terms.map(|(kk, kt, a_k)| (kk * (phi - a_k / kt) + a_k) / kt);
+    (phi, axle)
 }
 
 /// Computes every characteristic of `p`. Meaningful for a parameter set that passes
@@ -265,23 +274,6 @@ pub fn characteristics(p: &Params) -> Characteristics {
     let ix_contact = c.inertia_total[0] + v.mass * e * e;
     c.roll_divergence_time = (ix_contact / (2f64.sqrt() * v.mass * g * e)).sqrt();
 
-    // Steady-state bicycle model (Allen eqs 9-10) with lateral-force steer compliance
-    // (Hac eq 18): delta = L/R + (m_f/C_f - m_r/C_r + K_F,f m_f - K_F,r m_r) a_y.
-    for k in 0..2 {
-        c.cornering_stiffness[k] = axle_cornering_stiffness(p, k, &c.corner_load);
-    }
-    let m_axle = [c.axle_load[0] / g, c.axle_load[1] / g];
-    let comp = p.steer.compliance;
-    c.understeer_gradient = m_axle[0] / c.cornering_stiffness[0]
-        - m_axle[1] / c.cornering_stiffness[1]
-        + comp[0] * m_axle[0]
-        - comp[1] * m_axle[1];
-    c.characteristic_speed = if c.understeer_gradient.abs() > 1e-12 {
-        (l / c.understeer_gradient.abs()).sqrt()
-    } else {
-        0.0
-    };
-
     for k in 0..2 {
         c.roll_stiffness[k] = suspension_roll_stiffness(p, k);
         let kt = tyre_roll_stiffness(p, k);
@@ -289,7 +281,36 @@ pub fn characteristics(p: &Params) -> Characteristics {
     }
     c.front_roll_stiffness_share =
         c.roll_stiffness[0] / (c.roll_stiffness[0] + c.roll_stiffness[1]);
-    c.roll_gradient = roll_gradient_for(p, &split, c.roll_stiffness);
+    let (roll_gradient, axle_roll) = roll_response(p, &split, c.roll_stiffness);
+    c.roll_gradient = roll_gradient;
+
+    // Steady-state bicycle model (Allen eqs 9-10) with roll camber (independent wheels
+    // follow the body roll, solid axles their axle roll, as in the model) and lateral-force
+    // steer compliance (Hac eq 18): each axle needs the slip angle
+    // alpha_k = (m_k - C_gamma,k dgamma_k/da_y) a_y / C_alpha,k, so
+    // delta = L/R + (alpha_f' - alpha_r' + K_F,f m_f - K_F,r m_r) a_y. The model applies no
+    // aligning moment to the body, so neither does this.
+    let set_alpha: fn(&mut TyreInput, f64) = |t, x| t.alpha = x;
+    let set_gamma: fn(&mut TyreInput, f64) = |t, x| t.gamma = x;
+    let m_axle = [c.axle_load[0] / g, c.axle_load[1] / g];
+    let mut slip_per_ay = [0.0; 2];
+    for k in 0..2 {
+        c.cornering_stiffness[k] = axle_slope(p, k, &c.corner_load, set_alpha);
+        let camber_per_ay = match p.susp[k].kind {
+            SuspensionKind::Independent => -p.susp[k].camber_roll_coeff * c.roll_gradient,
+            SuspensionKind::SolidAxle => -axle_roll[k],
+        };
+        let c_gamma = axle_slope(p, k, &c.corner_load, set_gamma);
+        slip_per_ay[k] = (m_axle[k] - c_gamma * camber_per_ay) / c.cornering_stiffness[k];
+    }
+    let comp = p.steer.compliance;
+    c.understeer_gradient =
+        slip_per_ay[0] - slip_per_ay[1] + comp[0] * m_axle[0] - comp[1] * m_axle[1];
+    c.characteristic_speed = if c.understeer_gradient.abs() > 1e-12 {
+        (l / c.understeer_gradient.abs()).sqrt()
+    } else {
+        0.0
+    };
 
     // Body bounce per axle: the corner's sprung mass on spring and tyre in series; the
     // damper acts across the spring (mean of bump and rebound).

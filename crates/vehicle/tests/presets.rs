@@ -153,6 +153,35 @@ fn truck_rear_air_springs_carry_the_rear_static_load_at_table2_pressure() {
     assert_eq!(p.tyre[1].law, tyre::LawKind::Burckhardt);
 }
 
+#[test]
+fn derived_understeer_gradient_is_within_0_15_deg_per_g_of_a_steady_state_run() {
+    // At 0.05 g and 20 m/s: K = (delta - L r / u) / a_y. What the linear model leaves out
+    // (combined slip, load transfer, kinematics of the wide track) stays below 0.15 deg/g.
+    for preset in Preset::ALL {
+        let mut p = preset.params();
+        let u = 20.0;
+        p.initial_speed = u;
+        let c = characteristics(&p);
+        let l = p.vehicle.wheelbase;
+        let ay = 0.05 * G_STANDARD;
+        let delta = l * ay / (u * u) + c.understeer_gradient * ay;
+        let mut v = Vehicle::new(p.clone());
+        v.initialise(0.0).expect("initialise");
+        v.inputs.steering_wheel_angle = delta * p.steer.ratio;
+        for n in 1..=800 {
+            hold_speed(&mut v, u);
+            v.advance_to(n as f64 * 0.01).expect("advance");
+        }
+        let k_sim = (delta - l * v.out.yaw_rate / v.out.u) / v.out.ay;
+        let (kd, ks) = (deg_per_g(c.understeer_gradient), deg_per_g(k_sim));
+        println!(
+            "{}: understeer gradient derived {kd:.3}, steady state {ks:.3} deg/g",
+            preset.name()
+        );
+        assert!((kd - ks).abs() < 0.15, "{}", preset.name());
+    }
+}
+
 /// Truck paper J-turn (eq 2.18): 120 deg steering-wheel angle from t0 = 0.5 s with
 /// tau = 0.2 s, speed held; returns the largest |LTR| of both axles over 5 s (1 once the
 /// model stops at its roll limit, i.e. rolls over).
