@@ -1518,6 +1518,7 @@ fn build() -> Vec<Variable<M>> {
         mon!(23003, "monitor.maxAbsRoll", "rad", "Running maximum of |roll|", max_abs_roll),
         mon!(23004, "monitor.maxAbsAy", "m/s2", "Running maximum of |a_y|", max_abs_ay),
         mon!(23005, "monitor.maxAbsSideslip", "rad", "Running maximum of |body slip angle|", max_abs_sideslip),
+        mon!(23012, "monitor.maxAbsYawRate", "rad/s", "Running maximum of |yaw rate|", max_abs_yaw_rate),
         mon!(23006, "monitor.timeLTRWarning", "s", "First time max |LTR| exceeds 0.8 (-1: never)", t_ltr_warning),
         mon!(23007, "monitor.timeLTRLiftOff", "s", "First time max |LTR| reaches 1 (-1: never)", t_ltr_lift),
         mon!(23008, "monitor.timeEtaSaturation", "s", "First time eta_max reaches 1 (-1: never)", t_eta_saturation),

@@ -3,6 +3,7 @@
 Talks to the FMU only through fmpy and resolves every variable by name from the model
 description (no value reference is written here)."""
 from .fmu import ChassisFMU, default_fmu_path, ToolkitError
-from .simulate import simulate, Summary
+from .simulate import simulate, Summary, MANOEUVRES
+from . import handling, ride
 
-__all__ = ["ChassisFMU", "default_fmu_path", "ToolkitError", "simulate", "Summary"]
+__all__ = ["ChassisFMU", "default_fmu_path", "ToolkitError", "simulate", "Summary", "MANOEUVRES", "handling", "ride"]

@@ -1,4 +1,4 @@
-"""Command line: `chassis simulate`, `chassis info`."""
+"""Command line: `chassis simulate | handling | ride | info`."""
 import argparse
 import json
 import sys
@@ -6,7 +6,7 @@ from pathlib import Path
 
 from . import units
 from .fmu import ChassisFMU, ToolkitError
-from .report import plot, write_csv
+from .report import plot_bode, plot_run, plot_transmissibility, write_csv
 from .simulate import MANOEUVRES, simulate
 
 
@@ -20,42 +20,105 @@ def _params(pairs):
     return out
 
 
-def cmd_simulate(a):
-    fmu = ChassisFMU(a.fmu)
-    res, summary = simulate(a.manoeuvre, units.speed(a.speed), units.angle(a.amplitude), _params(a.param), fmu)
+def _out(a):
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    stem = f"{a.manoeuvre}"
+    return out
+
+
+def _fmu_params(fmu, a):
+    return {k: fmu.check_value(k, v) for k, v in _params(a.param).items()}
+
+
+def cmd_simulate(a):
+    fmu = ChassisFMU(a.fmu)
+    amplitude = units.angle(a.amplitude) if a.amplitude is not None else None
+    res, summary = simulate(a.vehicle, a.manoeuvre, units.speed(a.speed), amplitude, _fmu_params(fmu, a),
+                            a.surface, a.road, a.friction, fmu)
+    out = _out(a)
+    stem = f"{a.manoeuvre}_{Path(a.vehicle).stem}"
     csv = write_csv(res, out / f"{stem}.csv")
-    png = plot(res, out / f"{stem}.png", title=f"{a.manoeuvre}, {summary.speed_kmh:.0f} km/h")
+    png = plot_run(res, out / f"{stem}.png", title=f"{a.manoeuvre}, {Path(a.vehicle).stem}, {summary.speed_kmh:.0f} km/h")
     (out / f"{stem}.json").write_text(json.dumps(summary.as_dict(), indent=2))
     print("\n".join(summary.lines()))
     print(f"wrote {csv}, {png}")
 
 
+def cmd_handling(a):
+    from .handling import frequency_response, steady_state, step_response
+    from .simulate import vehicle_values
+    fmu = ChassisFMU(a.fmu)
+    base = {**vehicle_values(fmu, a.vehicle), "vehicle.initialSpeed": units.speed(a.speed), **_fmu_params(fmu, a)}
+    ss = steady_state(fmu, base)
+    st = step_response(fmu, base)
+    f, mag, ph = frequency_response(fmu, base)
+    out = _out(a)
+    png = plot_bode(f, mag, ph, out / f"handling_{Path(a.vehicle).stem}.png", title=f"yaw rate / steering-wheel angle, {ss.speed_kmh:.0f} km/h")
+    (out / f"handling_{Path(a.vehicle).stem}.json").write_text(json.dumps({"steady_state": ss.__dict__, "step": st.__dict__}, indent=2))
+    print("\n".join(ss.lines() + st.lines()))
+    print(f"wrote {png}")
+
+
+def cmd_ride(a):
+    from tqdm import tqdm
+
+    from .ride import analyse
+    fmu = ChassisFMU(a.fmu)
+    with tqdm(total=14, desc="sine-road runs", disable=a.quiet) as bar:
+        r = analyse(fmu, a.vehicle, units.speed(a.speed), a.road_class, _fmu_params(fmu, a), progress=bar)
+    out = _out(a)
+    png = plot_transmissibility(r.frequencies_hz, r.transmissibility, out / f"ride_{Path(a.vehicle).stem}.png")
+    (out / f"ride_{Path(a.vehicle).stem}.json").write_text(json.dumps(r.as_dict(), indent=2))
+    print("\n".join(r.lines()))
+    print(f"wrote {png}")
+
+
 def cmd_info(a):
     fmu = ChassisFMU(a.fmu)
+    print(f"{fmu.path}: {fmu.md.description}")
+    print("vehicles (presets): " + ", ".join(fmu.items("vehicle.preset")) + "; or a .json vehicle file (docs/parameters.md)")
+    print("manoeuvres: " + ", ".join(f"{k} ({m.description})" for k, m in MANOEUVRES.items()))
     for causality in ("input", "output", "parameter", "calculatedParameter"):
         names = fmu.names(causality)
-        print(f"{causality}s ({len(names)}):")
+        print(f"\n{causality}s ({len(names)}):")
         for n in names:
             v = fmu.variables[n]
             rng = f"[{v.min}, {v.max}]" if v.min is not None or v.max is not None else ""
-            print(f"  {n:40s} {v.unit or '':8s} {rng:24s} {v.description or ''}")
+            print(f"  {n:44s} {v.unit or '-':9s} {rng:26s} {v.description or ''}")
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(prog="chassis", description="Manoeuvres and analyses over Chassis.fmu (fmpy)")
+    p = argparse.ArgumentParser(prog="chassis", description="Manoeuvres and analyses over Chassis.fmu (through fmpy)")
     p.add_argument("--fmu", help="path of Chassis.fmu (default: the project's fmu/Chassis.fmu)")
     sub = p.add_subparsers(dest="command", required=True)
+
+    def common(s, speed):
+        s.add_argument("--vehicle", default="smallSuv", help="preset (passengerCar, smallSuv, mediumSuv, truck) or a .json vehicle file")
+        s.add_argument("--speed", default=speed, help=f"speed with unit: km/h, mph, m/s (default {speed})")
+        s.add_argument("--param", action="append", metavar="NAME=VALUE", help="any FMU parameter, repeatable")
+        s.add_argument("--out", default="out", help="output folder (default out/)")
+
     s = sub.add_parser("simulate", help="run a manoeuvre, print a summary, write CSV and a figure")
-    s.add_argument("--manoeuvre", default="step", choices=sorted(MANOEUVRES))
-    s.add_argument("--speed", default="80 km/h", help="initial speed with unit: km/h, mph, m/s (default 80 km/h)")
-    s.add_argument("--amplitude", default="60 deg", help="steering-wheel amplitude, deg or rad (default 60 deg)")
-    s.add_argument("--param", action="append", metavar="NAME=VALUE", help="any FMU parameter, repeatable")
-    s.add_argument("--out", default="out", help="output folder (default out/)")
+    common(s, "50 mph")
+    s.add_argument("--manoeuvre", default="fishhook", help=f"one of {', '.join(MANOEUVRES)} (default fishhook)")
+    s.add_argument("--amplitude", help="steering-wheel amplitude, deg or rad (default per manoeuvre; fishhook and "
+                   "sine-with-dwell: 6.5 x the angle for 0.3 g)")
+    s.add_argument("--surface", help="road surface for Burckhardt tyres: dry, wet, ice")
+    s.add_argument("--friction", type=float, help="friction scale on all wheels (1 = nominal)")
+    s.add_argument("--road", help="road profile: flat, sine, bump, iso8608 or iso8608:C (class A-H)")
     s.set_defaults(func=cmd_simulate)
-    i = sub.add_parser("info", help="list the FMU's inputs, outputs and parameters")
+
+    h = sub.add_parser("handling", help="understeer and roll gradients, characteristic speed, step and frequency response")
+    common(h, "80 km/h")
+    h.set_defaults(func=cmd_handling)
+
+    r = sub.add_parser("ride", help="heave transmissibility and ISO 2631-1 weighted RMS on an ISO 8608 road")
+    common(r, "80 km/h")
+    r.add_argument("--road-class", default="C", help="ISO 8608 class A-H (default C)")
+    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.set_defaults(func=cmd_ride)
+
+    i = sub.add_parser("info", help="list the FMU's inputs, outputs and parameters with units and ranges, and the presets")
     i.set_defaults(func=cmd_info)
     a = p.parse_args(argv)
     try:

@@ -1,7 +1,11 @@
-"""The FMU as the toolkit sees it: a file, its model description, and names."""
+"""The FMU as the toolkit sees it: a file, its model description, and names.
+
+Everything goes through fmpy; variables are resolved by name from the model description,
+Enumeration items by their names."""
 from pathlib import Path
 
-from fmpy import read_model_description
+import numpy as np
+from fmpy import read_model_description, simulate_fmu
 
 
 class ToolkitError(Exception):
@@ -27,27 +31,56 @@ class ChassisFMU:
         try:
             return self.variables[name]
         except KeyError:
-            close = [n for n in self.variables if name.split(".")[-1].lower() in n.lower()][:5]
+            key = name.split(".")[-1].lower()
+            close = [n for n in self.variables if key in n.lower()][:5]
             hint = f" (did you mean {', '.join(close)}?)" if close else ""
             raise ToolkitError(f"unknown variable '{name}'{hint}; `chassis info` lists them") from None
 
     def names(self, causality):
         return [v.name for v in self.md.modelVariables if v.causality == causality]
 
+    def items(self, name):
+        """Enumeration items of variable `name` as {item name: value}."""
+        v = self.var(name)
+        if v.type != "Enumeration":
+            raise ToolkitError(f"'{name}' is not an Enumeration")
+        return {i.name: int(i.value) for i in v.declaredType.items}
+
+    def item(self, name, item):
+        items = self.items(name)
+        if item not in items:
+            raise ToolkitError(f"{name}: '{item}' is not one of {', '.join(items)}")
+        return items[item]
+
+    def start(self, name):
+        """Start value of a variable as a number."""
+        v = self.var(name)
+        return float(v.start) if v.type == "Real" else v.start
+
     def check_value(self, name, value):
         """Convert a user value for parameter or input `name`, checking type and range."""
         v = self.var(name)
         if v.causality not in ("parameter", "input"):
             raise ToolkitError(f"'{name}' is a {v.causality}, not a parameter or input")
-        if v.type == "Real":
-            x = float(value)
-        elif v.type in ("Integer", "Enumeration"):
-            x = _enum_value(v, value) if v.type == "Enumeration" else int(value)
-        elif v.type == "Boolean":
-            x = str(value).lower() in ("1", "true", "yes", "on") if isinstance(value, str) else bool(value)
-            return x
-        else:
+        if v.type == "Boolean":
+            return str(value).lower() in ("1", "true", "yes", "on") if isinstance(value, str) else bool(value)
+        if v.type == "String":
             return str(value)
+        if v.type == "Enumeration":
+            items = self.items(name)
+            if isinstance(value, str) and value in items:
+                return items[value]
+            try:
+                x = int(value)
+            except (TypeError, ValueError):
+                raise ToolkitError(f"{name}: '{value}' is not one of {', '.join(items)}") from None
+            if x not in items.values():
+                raise ToolkitError(f"{name}: {x} is not one of {items}")
+            return x
+        try:
+            x = float(value) if v.type == "Real" else int(value)
+        except (TypeError, ValueError):
+            raise ToolkitError(f"{name}: '{value}' is not a number") from None
         lo = float(v.min) if v.min is not None else None
         hi = float(v.max) if v.max is not None else None
         if (lo is not None and x < lo) or (hi is not None and x > hi):
@@ -55,15 +88,18 @@ class ChassisFMU:
             raise ToolkitError(f"{name} = {x}{unit} is out of range [{lo}, {hi}]{unit}")
         return x
 
+    def run(self, start_values, stop_time, output, output_interval=1e-2):
+        """One simulation through fmpy; returns the fmpy result (structured array)."""
+        for name in output:
+            self.var(name)
+        checked = {k: self.check_value(k, v) for k, v in start_values.items()}
+        try:
+            return simulate_fmu(str(self.path), stop_time=stop_time, start_values=checked, output=list(output),
+                                output_interval=output_interval, validate=False)
+        except Exception as e:  # fmpy raises a plain Exception with the FMU's status
+            raise ToolkitError(f"the FMU stopped: {e} (see the FMU's log above)") from None
 
-def _enum_value(v, value):
-    items = {i.name: int(i.value) for i in v.declaredType.items}
-    if isinstance(value, str) and value in items:
-        return items[value]
-    try:
-        x = int(value)
-    except (TypeError, ValueError):
-        raise ToolkitError(f"{v.name}: '{value}' is not one of {', '.join(items)}") from None
-    if x not in items.values():
-        raise ToolkitError(f"{v.name}: {x} is not one of {items}")
-    return x
+
+def final(res, name):
+    """Last value of an output."""
+    return float(np.asarray(res[name])[-1])

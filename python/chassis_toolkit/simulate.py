@@ -1,40 +1,56 @@
-"""`simulate`: run a manoeuvre on a vehicle through fmpy and summarise it."""
-from dataclasses import dataclass, asdict
+"""`simulate`: run a built-in manoeuvre on a vehicle through fmpy and summarise it from the
+FMU's own monitors (exact whatever the output interval)."""
+from dataclasses import asdict, dataclass
 import math
+from pathlib import Path
 
-import numpy as np
-from fmpy import simulate_fmu
+from .fmu import ChassisFMU, ToolkitError, final
 
-from .fmu import ChassisFMU, ToolkitError
-
-STEER = "steer.steeringWheelAngle"
-# Signals recorded for the CSV, the plot and the summary.
-RECORD = [
-    STEER, "body.speed", "body.ax", "body.ay", "body.yawRate", "body.roll", "body.pitch",
-    "body.sideslip", "axle.front.LTR", "axle.rear.LTR", "body.X", "body.Y",
-    "tyre.fl.eta", "tyre.fr.eta", "tyre.rl.eta", "tyre.rr.eta",
-    "tyre.fl.contactGap", "tyre.fr.contactGap", "tyre.rl.contactGap", "tyre.rr.contactGap",
-]
 G = 9.80665
+CORNERS = ("fl", "fr", "rl", "rr")
+# Signals recorded for the CSV and the figure.
+RECORD = [
+    "steer.appliedSteeringWheelAngle", "body.speed", "body.ax", "body.ay", "body.yawRate", "body.roll",
+    "body.pitch", "body.sideslip", "axle.front.LTR", "axle.rear.LTR", "body.X", "body.Y",
+] + [f"tyre.{c}.eta" for c in CORNERS] + [f"tyre.{c}.Fz" for c in CORNERS] + [f"tyre.{c}.contactGap" for c in CORNERS]
+MONITORS = [
+    "monitor.maxAbsAy", "monitor.maxAbsRoll", "monitor.maxAbsSideslip", "monitor.maxAbsYawRate", "monitor.front.maxAbsLTR",
+    "monitor.rear.maxAbsLTR", "monitor.maxEta", "monitor.twoWheelLiftOff", "monitor.mechanism",
+    "monitor.timeLTRWarning", "monitor.timeLTRLiftOff", "monitor.timeEtaSaturation",
+    "monitor.swd.yawRateRatio1000", "monitor.swd.yawRateRatio1750", "monitor.swd.lateralDisplacement",
+]
+SURFACES = {"dry": "dryAsphalt", "wet": "wetGravel", "ice": "ice",
+            "dryAsphalt": "dryAsphalt", "wetGravel": "wetGravel"}
+ROADS = ("flat", "sine", "iso8608", "bump")
+# NHTSA fishhook and FMVSS 126: amplitude 6.5 times the steering-wheel angle for 0.3 g.
+AMPLITUDE_FACTOR = 6.5
 
 
-def step_steer(amplitude, start=0.5, rate=math.radians(500.0), stop=4.0):
-    """Steering-wheel step: rise at `rate` (rad/s) from `start` to `amplitude` (rad), hold.
-    Returned as an fmpy input table (linear interpolation between points)."""
-    t_rise = abs(amplitude) / rate
-    t = [0.0, start, start + t_rise, max(stop, start + t_rise + 1e-3)]
-    d = [0.0, 0.0, amplitude, amplitude]
-    return np.array(list(zip(t, d)), dtype=[("time", np.float64), (STEER, np.float64)]), t[-1]
+@dataclass
+class Manoeuvre:
+    kind: str            # Enumeration item of manoeuvre.kind
+    amplitude: float     # default steering-wheel amplitude, rad (None: 6.5 x delta(0.3 g))
+    speed_mode: str      # Enumeration item of speed.mode
+    description: str
 
 
-MANOEUVRES = {"step": step_steer}
+MANOEUVRES = {
+    "fishhook": Manoeuvre("fishhook", None, "releaseAtStart", "NHTSA fishhook, 720 deg/s, 6.5 x delta(0.3 g)"),
+    "sine-with-dwell": Manoeuvre("sineWithDwell", None, "releaseAtStart", "FMVSS 126 sine with dwell, 0.7 Hz, 6.5 x delta(0.3 g)"),
+    "j-turn": Manoeuvre("jTurn", math.radians(120.0), "hold", "J-turn, truck eq 2.18, 120 deg, tau 0.2 s"),
+    "step": Manoeuvre("step", math.radians(60.0), "hold", "step steer at 720 deg/s, 60 deg"),
+    "ramp": Manoeuvre("ramp", math.radians(13.5), "hold", "slowly increasing steer at 13.5 deg/s (NHTSA)"),
+    "sweep": Manoeuvre("sineSweep", math.radians(20.0), "hold", "sine sweep 0.1-3 Hz over 20 s, 20 deg"),
+}
 
 
 @dataclass
 class Summary:
-    """Peak figures of a run (SI units, angles in degrees where named _deg)."""
+    """The figures engineers quote, read from the FMU's monitor outputs."""
+    vehicle: str
     manoeuvre: str
     speed_kmh: float
+    amplitude_deg: float
     peak_ay_g: float
     peak_roll_deg: float
     peak_yaw_rate_deg_s: float
@@ -43,11 +59,15 @@ class Summary:
     peak_ltr_rear: float
     eta_max: float
     two_wheel_lift_off: bool
+    mechanism: str
+    swd_yaw_rate_ratio_1000: float = None
+    swd_yaw_rate_ratio_1750: float = None
+    swd_lateral_displacement_m: float = None
 
     def lines(self):
-        yes = "yes" if self.two_wheel_lift_off else "no"
-        return [
-            f"manoeuvre            {self.manoeuvre} at {self.speed_kmh:.1f} km/h",
+        out = [
+            f"vehicle              {self.vehicle}",
+            f"manoeuvre            {self.manoeuvre} at {self.speed_kmh:.1f} km/h, amplitude {self.amplitude_deg:.1f} deg",
             f"peak a_y             {self.peak_ay_g:.3f} g",
             f"peak roll            {self.peak_roll_deg:.2f} deg",
             f"peak yaw rate        {self.peak_yaw_rate_deg_s:.2f} deg/s",
@@ -55,48 +75,116 @@ class Summary:
             f"peak |LTR| front     {self.peak_ltr_front:.3f}",
             f"peak |LTR| rear      {self.peak_ltr_rear:.3f}",
             f"eta_max              {self.eta_max:.3f}",
-            f"two-wheel lift-off   {yes}",
+            f"two-wheel lift-off   {'yes' if self.two_wheel_lift_off else 'no'}",
+            f"mechanism            {self.mechanism}",
         ]
+        if self.swd_yaw_rate_ratio_1000 is not None:
+            out += [
+                f"SWD yaw ratio 1.0 s  {self.swd_yaw_rate_ratio_1000:.3f} (FMVSS 126: <= 0.35)",
+                f"SWD yaw ratio 1.75 s {self.swd_yaw_rate_ratio_1750:.3f} (FMVSS 126: <= 0.20)",
+                f"SWD lateral disp.    {self.swd_lateral_displacement_m:.2f} m at 1.07 s (FMVSS 126: >= 1.83 m)",
+            ]
+        return out
 
     def as_dict(self):
         return asdict(self)
 
 
-def summarise(res, manoeuvre):
-    def peak(name):
-        return float(np.max(np.abs(res[name])))
-
-    gaps = {c: res[f"tyre.{c}.contactGap"] for c in ("fl", "fr", "rl", "rr")}
-    # NHTSA: both wheels of one side 5 cm (2 in) or more off the road at the same time.
-    lift = bool(np.any((gaps["fl"] >= 0.05) & (gaps["rl"] >= 0.05)) or np.any((gaps["fr"] >= 0.05) & (gaps["rr"] >= 0.05)))
-    eta = max(peak(f"tyre.{c}.eta") for c in ("fl", "fr", "rl", "rr"))
-    return Summary(
-        manoeuvre=manoeuvre,
-        speed_kmh=float(res["body.speed"][0]) * 3.6,
-        peak_ay_g=peak("body.ay") / G,
-        peak_roll_deg=math.degrees(peak("body.roll")),
-        peak_yaw_rate_deg_s=math.degrees(peak("body.yawRate")),
-        peak_sideslip_deg=math.degrees(peak("body.sideslip")),
-        peak_ltr_front=peak("axle.front.LTR"),
-        peak_ltr_rear=peak("axle.rear.LTR"),
-        eta_max=eta,
-        two_wheel_lift_off=lift,
-    )
+def vehicle_values(fmu, vehicle):
+    """Start values selecting `vehicle`: a preset name or a vehicle file path."""
+    presets = fmu.items("vehicle.preset")
+    if vehicle in presets:
+        return {"vehicle.preset": presets[vehicle]}
+    path = Path(vehicle)
+    if path.suffix == ".json":
+        if not path.exists():
+            raise ToolkitError(f"vehicle file {path} not found")
+        return {"vehicle.file": str(path.resolve())}
+    raise ToolkitError(f"unknown vehicle '{vehicle}': a preset ({', '.join(presets)}) or a .json vehicle file")
 
 
-def simulate(manoeuvre="step", speed=80 / 3.6, amplitude=math.radians(60.0), params=None,
-             fmu=None, output_interval=1e-2):
-    """Run `manoeuvre` at `speed` (m/s) with steering-wheel `amplitude` (rad) and FMU
-    parameters `params` ({name: value}). Returns (fmpy result array, Summary)."""
+def conditions(fmu, surface=None, road=None, friction=None):
+    """Start values for the road surface (per-wheel Burckhardt surface), friction scale and profile."""
+    sv = {}
+    if surface is not None:
+        if surface not in SURFACES:
+            raise ToolkitError(f"unknown surface '{surface}' (dry, wet, ice)")
+        for c in CORNERS:
+            sv[f"tyre.{c}.surface"] = fmu.item(f"tyre.{c}.surface", SURFACES[surface])
+    if friction is not None:
+        for c in CORNERS:
+            sv[f"road.{c}.frictionScale"] = float(friction)
+    if road is not None:
+        kind, _, cls = road.partition(":")
+        if kind not in ROADS:
+            raise ToolkitError(f"unknown road '{road}' ({', '.join(ROADS)}; iso8608:C for a class)")
+        sv["road.profile"] = fmu.item("road.profile", kind)
+        if cls:
+            if cls.upper() not in "ABCDEFGH" or len(cls) != 1:
+                raise ToolkitError(f"ISO 8608 class '{cls}' is not one of A-H")
+            sv["road.iso.class"] = "ABCDEFGH".index(cls.upper()) + 1
+    return sv
+
+
+def duration(fmu, m, amplitude, start):
+    """Run length that covers the manoeuvre and what FMVSS 126 / NHTSA look at after it."""
+    rate = fmu.start("manoeuvre.rate")
+    if m.kind == "fishhook":
+        return start + 3 * abs(amplitude) / rate + fmu.start("manoeuvre.dwellTime") + fmu.start("manoeuvre.holdTime") + 1.0
+    if m.kind == "sineWithDwell":
+        return start + 1 / 0.7 + 0.5 + 1.75 + 0.5
+    if m.kind == "ramp":
+        return start + 20.0
+    if m.kind == "sineSweep":
+        return start + fmu.start("manoeuvre.sweepDuration") + 1.0
+    return start + 5.0
+
+
+def simulate(vehicle="smallSuv", manoeuvre="fishhook", speed=50 * 0.44704, amplitude=None, params=None,
+             surface=None, road=None, friction=None, fmu=None, output_interval=1e-2, progress=False):
+    """Run `manoeuvre` on `vehicle` (preset or file) at `speed` (m/s). `amplitude` (rad) defaults
+    per manoeuvre (fishhook and sine-with-dwell: 6.5 x the steering-wheel angle for 0.3 g, found by
+    a slowly increasing steer run). `params`: any FMU parameter {name: value}.
+    Returns (fmpy result, Summary)."""
     fmu = fmu if isinstance(fmu, ChassisFMU) else ChassisFMU(fmu)
     if manoeuvre not in MANOEUVRES:
         raise ToolkitError(f"unknown manoeuvre '{manoeuvre}' (available: {', '.join(MANOEUVRES)})")
-    start_values = {"vehicle.initialSpeed": fmu.check_value("vehicle.initialSpeed", speed)}
-    for name, value in (params or {}).items():
-        start_values[name] = fmu.check_value(name, value)
-    signal, stop = MANOEUVRES[manoeuvre](amplitude)
-    for name in RECORD:
-        fmu.var(name)
-    res = simulate_fmu(str(fmu.path), stop_time=stop, start_values=start_values, input=signal,
-                       output=RECORD, output_interval=output_interval)
-    return res, summarise(res, manoeuvre)
+    m = MANOEUVRES[manoeuvre]
+    base = {**vehicle_values(fmu, vehicle), "vehicle.initialSpeed": speed,
+            **conditions(fmu, surface, road, friction), **(params or {})}
+    if amplitude is None:
+        amplitude = m.amplitude
+        if amplitude is None:
+            from .handling import steer_for_ay
+            amplitude = AMPLITUDE_FACTOR * steer_for_ay(fmu, base, 0.3 * G)
+    start = 1.0
+    sv = {**base, "manoeuvre.kind": fmu.item("manoeuvre.kind", m.kind), "manoeuvre.amplitude": amplitude,
+          "manoeuvre.startTime": start, "speed.mode": fmu.item("speed.mode", m.speed_mode)}
+    if m.kind == "ramp":
+        sv["manoeuvre.rate"] = amplitude
+    if m.kind == "sineWithDwell":
+        sv["manoeuvre.dwellTime"] = 0.5
+    stop = duration(fmu, m, amplitude, start)
+    res = fmu.run(sv, stop, RECORD + MONITORS, output_interval)
+    return res, summarise(fmu, res, vehicle, manoeuvre, speed, amplitude)
+
+
+def summarise(fmu, res, vehicle, manoeuvre, speed, amplitude):
+    mech = {v: k for k, v in fmu.items("monitor.mechanism").items()}
+    s = Summary(
+        vehicle=str(vehicle), manoeuvre=manoeuvre, speed_kmh=speed * 3.6, amplitude_deg=math.degrees(amplitude),
+        peak_ay_g=final(res, "monitor.maxAbsAy") / G,
+        peak_roll_deg=math.degrees(final(res, "monitor.maxAbsRoll")),
+        peak_yaw_rate_deg_s=math.degrees(final(res, "monitor.maxAbsYawRate")),
+        peak_sideslip_deg=math.degrees(final(res, "monitor.maxAbsSideslip")),
+        peak_ltr_front=final(res, "monitor.front.maxAbsLTR"),
+        peak_ltr_rear=final(res, "monitor.rear.maxAbsLTR"),
+        eta_max=final(res, "monitor.maxEta"),
+        two_wheel_lift_off=bool(res["monitor.twoWheelLiftOff"][-1]),
+        mechanism=mech[int(res["monitor.mechanism"][-1])],
+    )
+    if MANOEUVRES[manoeuvre].kind == "sineWithDwell":
+        s.swd_yaw_rate_ratio_1000 = final(res, "monitor.swd.yawRateRatio1000")
+        s.swd_yaw_rate_ratio_1750 = final(res, "monitor.swd.yawRateRatio1750")
+        s.swd_lateral_displacement_m = final(res, "monitor.swd.lateralDisplacement")
+    return s

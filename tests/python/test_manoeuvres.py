@@ -9,7 +9,7 @@ from fmpy import simulate_fmu
 G = 9.80665
 MONITORS = [
     "monitor.front.maxAbsLTR", "monitor.rear.maxAbsLTR", "monitor.maxEta", "monitor.maxAbsRoll",
-    "monitor.maxAbsAy", "monitor.maxAbsSideslip", "monitor.timeLTRWarning", "monitor.timeLTRLiftOff",
+    "monitor.maxAbsAy", "monitor.maxAbsSideslip", "monitor.maxAbsYawRate", "monitor.timeLTRWarning", "monitor.timeLTRLiftOff",
     "monitor.timeEtaSaturation", "monitor.mechanism", "monitor.twoWheelLiftOff",
 ]
 SIGNALS = ["axle.front.LTR", "axle.rear.LTR", "tyre.etaMax", "body.roll", "body.ay", "body.sideslip",
@@ -44,7 +44,8 @@ def test_monitors_at_100_ms_equal_the_maxima_sampled_at_the_internal_step(fmu_pa
         assert coarse[name][-1] == fine[name][-1], name
     for mon, sig in [("monitor.front.maxAbsLTR", "axle.front.LTR"), ("monitor.rear.maxAbsLTR", "axle.rear.LTR"),
                      ("monitor.maxEta", "tyre.etaMax"), ("monitor.maxAbsRoll", "body.roll"),
-                     ("monitor.maxAbsAy", "body.ay"), ("monitor.maxAbsSideslip", "body.sideslip")]:
+                     ("monitor.maxAbsAy", "body.ay"), ("monitor.maxAbsSideslip", "body.sideslip"),
+                     ("monitor.maxAbsYawRate", "body.yawRate")]:
         assert coarse[mon][-1] == np.max(np.abs(fine[sig])), mon
     # The manoeuvre is severe enough that the monitors mean something.
     assert coarse["monitor.maxAbsAy"][-1] > 0.6 * G

@@ -107,6 +107,7 @@ pub struct Monitors {
     pub max_abs_roll: f64,
     pub max_abs_ay: f64,
     pub max_abs_sideslip: f64,
+    pub max_abs_yaw_rate: f64,
     /// First time max |LTR| of the axles exceeds 0.8, s.
     pub t_ltr_warning: f64,
     /// First time it reaches 1, s.
@@ -133,6 +134,7 @@ impl Default for Monitors {
             max_abs_roll: 0.0,
             max_abs_ay: 0.0,
             max_abs_sideslip: 0.0,
+            max_abs_yaw_rate: 0.0,
             t_ltr_warning: -1.0,
             t_ltr_lift: -1.0,
             t_eta_saturation: -1.0,
@@ -172,6 +174,7 @@ impl Monitors {
         self.max_abs_roll = self.max_abs_roll.max(s.roll.abs());
         self.max_abs_ay = self.max_abs_ay.max(s.ay.abs());
         self.max_abs_sideslip = self.max_abs_sideslip.max(s.sideslip.abs());
+        self.max_abs_yaw_rate = self.max_abs_yaw_rate.max(s.yaw_rate.abs());
         let (t0, ltr0, eta0) = match self.last_t {
             Some(t) => (t, self.last_abs_ltr, self.last_eta),
             None => (s.t, abs_ltr, s.eta_max),

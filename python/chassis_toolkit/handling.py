@@ -1,0 +1,144 @@
+"""Handling analyses over the FMU: steady state from a slowly increasing steer, step-steer
+response, yaw-rate frequency response from a sine sweep.
+
+Steady state (Allen eqs 9-10): road-wheel angle delta = L/R + K a_y with L/R = L r / u, so the
+understeer gradient is K = d(delta - L r/u)/d(a_y); the characteristic speed is sqrt(L/K) for
+K > 0. Roll gradient = d(roll)/d(a_y). The gradients come from a slow ramp (3 deg/s at the
+steering wheel, quasi steady state as in ISO 4138): at NHTSA's 13.5 deg/s the yaw
+acceleration I_z dr/dt still loads the front axle and biases K. The steering-wheel angle
+for 0.3 g is taken from the 13.5 deg/s ramp, which is how NHTSA defines it."""
+from dataclasses import asdict, dataclass
+import math
+
+import numpy as np
+
+from .fmu import ChassisFMU, ToolkitError
+
+G = 9.80665
+RAMP_RATE = math.radians(13.5)  # NHTSA slowly increasing steer, steering-wheel deg/s
+STEADY_RATE = math.radians(3.0)  # quasi-steady ramp for the gradients
+
+
+def _ramp(fmu, base, rate=RAMP_RATE, stop=12.0):
+    sv = {**base, "manoeuvre.kind": fmu.item("manoeuvre.kind", "ramp"), "manoeuvre.rate": rate,
+          "manoeuvre.amplitude": 1.0, "manoeuvre.startTime": 1.0, "speed.mode": fmu.item("speed.mode", "hold")}
+    return fmu.run(sv, stop, ["steer.appliedSteeringWheelAngle", "body.ay", "body.roll", "body.speed",
+                              "body.yawRate", "body.sideslip"], 0.01)
+
+
+def steer_for_ay(fmu, base, ay):
+    """Steering-wheel angle (rad) at which a slowly increasing steer reaches lateral
+    acceleration `ay` (m/s^2): the reference of the NHTSA fishhook and FMVSS 126 amplitudes."""
+    res = _ramp(fmu, base)
+    a = np.asarray(res["body.ay"])
+    d = np.asarray(res["steer.appliedSteeringWheelAngle"])
+    k = np.nonzero(a >= ay)[0]
+    if len(k) == 0:
+        raise ToolkitError(f"the slowly increasing steer never reached {ay / G:.2f} g (peak {a.max() / G:.2f} g)")
+    i = k[0]
+    return float(d[i - 1] + (d[i] - d[i - 1]) * (ay - a[i - 1]) / (a[i] - a[i - 1]))
+
+
+@dataclass
+class SteadyState:
+    speed_kmh: float
+    understeer_gradient_deg_g: float
+    roll_gradient_deg_g: float
+    characteristic_speed_kmh: float  # NaN for an oversteering or neutral vehicle
+    steering_wheel_angle_03g_deg: float
+
+    def lines(self):
+        vch = "n/a (not understeering)" if math.isnan(self.characteristic_speed_kmh) else f"{self.characteristic_speed_kmh:.1f} km/h"
+        return [
+            f"steady state at {self.speed_kmh:.1f} km/h (quasi-steady ramp, 3 deg/s)",
+            f"understeer gradient  {self.understeer_gradient_deg_g:.3f} deg/g",
+            f"roll gradient        {self.roll_gradient_deg_g:.3f} deg/g",
+            f"characteristic speed {vch}",
+            f"steering for 0.3 g   {self.steering_wheel_angle_03g_deg:.1f} deg at the steering wheel",
+        ]
+
+
+def steady_state(fmu, base, fit=(0.05 * G, 0.3 * G)):
+    """Understeer and roll gradients from a quasi-steady ramp at the base speed, fitted over
+    the linear range `fit` of a_y (m/s^2)."""
+    d03 = steer_for_ay(fmu, base, 0.3 * G)
+    res = _ramp(fmu, base, STEADY_RATE, stop=1.0 + 1.3 * abs(d03) / STEADY_RATE + 1.0)
+    a = np.asarray(res["body.ay"])
+    sel = (a >= fit[0]) & (a <= fit[1])
+    if sel.sum() < 10:
+        raise ToolkitError("the slowly increasing steer did not cover the linear range 0.05-0.3 g")
+    u = float(np.mean(np.asarray(res["body.speed"])[sel]))
+    L, ratio = parameter_values(fmu, base, ["vehicle.wheelbase", "steer.ratio"])
+    delta = np.asarray(res["steer.appliedSteeringWheelAngle"])[sel] / ratio
+    kinematic = L * np.asarray(res["body.yawRate"])[sel] / np.asarray(res["body.speed"])[sel]
+    K = np.polyfit(a[sel], delta - kinematic, 1)[0]
+    roll = np.polyfit(a[sel], np.asarray(res["body.roll"])[sel], 1)[0]
+    vch = math.sqrt(L / K) * 3.6 if K > 0 else float("nan")
+    return SteadyState(u * 3.6, math.degrees(K) * G, math.degrees(roll) * G, vch, math.degrees(d03))
+
+
+def parameter_values(fmu, base, names):
+    """Values of parameters after the FMU applied preset, file and start values (read at t = 0)."""
+    res = fmu.run(base, 0.01, names, 0.01)
+    return [float(res[n][0]) for n in names]
+
+
+@dataclass
+class StepResponse:
+    steady_gain: float       # steady yaw rate / steering-wheel angle, 1/s
+    rise_time_s: float       # 10 % to 90 % of the steady yaw rate, from 50 % of the steer
+    overshoot_pct: float
+    peak_response_time_s: float
+
+    def lines(self):
+        return [
+            "step steer (ISO 7401)",
+            f"yaw-rate gain        {self.steady_gain:.4f} 1/s (yaw rate / steering-wheel angle)",
+            f"rise time 10-90 %    {self.rise_time_s:.3f} s",
+            f"overshoot            {self.overshoot_pct:.1f} %",
+            f"peak response time   {self.peak_response_time_s:.3f} s (from 50 % steer)",
+        ]
+
+
+def step_response(fmu, base, amplitude=math.radians(20.0)):
+    rate = math.radians(500.0)
+    sv = {**base, "manoeuvre.kind": fmu.item("manoeuvre.kind", "step"), "manoeuvre.amplitude": amplitude,
+          "manoeuvre.rate": rate, "manoeuvre.startTime": 1.0, "speed.mode": fmu.item("speed.mode", "hold")}
+    res = fmu.run(sv, 6.0, ["steer.appliedSteeringWheelAngle", "body.yawRate"], 1e-3)
+    t = np.asarray(res["time"])
+    r = np.asarray(res["body.yawRate"]) * np.sign(amplitude)
+    r_ss = float(np.mean(r[t > 5.0]))
+    t50 = 1.0 + 0.5 * abs(amplitude) / rate
+    t10 = t[np.nonzero(r >= 0.1 * r_ss)[0][0]]
+    t90 = t[np.nonzero(r >= 0.9 * r_ss)[0][0]]
+    k = int(np.argmax(r))
+    return StepResponse(r_ss / abs(amplitude), float(t90 - t10), 100.0 * (r[k] - r_ss) / r_ss, float(t[k] - t50))
+
+
+def frequency_response(fmu, base, amplitude=math.radians(10.0), f0=0.1, f1=3.0, duration=30.0):
+    """Yaw rate / steering-wheel angle from a sine sweep: H(f) = S_xy / S_xx (cross-spectral
+    estimate, Hann-windowed segments). Returns (f, |H| in 1/s, phase in deg)."""
+    sv = {**base, "manoeuvre.kind": fmu.item("manoeuvre.kind", "sineSweep"), "manoeuvre.amplitude": amplitude,
+          "manoeuvre.sweepStartFrequency": f0, "manoeuvre.sweepEndFrequency": f1,
+          "manoeuvre.sweepDuration": duration, "manoeuvre.startTime": 0.5, "speed.mode": fmu.item("speed.mode", "hold")}
+    dt = 0.01
+    res = fmu.run(sv, duration + 0.5, ["steer.appliedSteeringWheelAngle", "body.yawRate"], dt)
+    x = np.asarray(res["steer.appliedSteeringWheelAngle"])
+    y = np.asarray(res["body.yawRate"])
+    n = len(x)
+    X, Y = np.fft.rfft(x * np.hanning(n)), np.fft.rfft(y * np.hanning(n))
+    f = np.fft.rfftfreq(n, dt)
+    band = (f >= f0) & (f <= f1)
+    H = (np.conj(X) * Y)[band] / (np.conj(X) * X)[band]
+    return f[band], np.abs(H), np.degrees(np.angle(H))
+
+
+def analyse(fmu=None, vehicle="passengerCar", speed=80 / 3.6, params=None):
+    from .simulate import vehicle_values
+    fmu = fmu if isinstance(fmu, ChassisFMU) else ChassisFMU(fmu)
+    base = {**vehicle_values(fmu, vehicle), "vehicle.initialSpeed": speed, **(params or {})}
+    return steady_state(fmu, base), step_response(fmu, base), frequency_response(fmu, base)
+
+
+def as_dict(x):
+    return asdict(x)

@@ -1,0 +1,125 @@
+"""Ride analyses over the FMU: body heave transmissibility from sine-road runs, and the ISO
+2631-1 frequency-weighted RMS vertical acceleration (W_k) on an ISO 8608 road with its
+comfort band.
+
+The body's vertical acceleration in body axes is a_z = dw/dt - q u + p v (w, u, v body
+velocities, p, q roll and pitch rates), from outputs sampled at 1 ms."""
+from dataclasses import asdict, dataclass
+import math
+
+import numpy as np
+
+from .fmu import ChassisFMU
+
+# ISO 2631-1:1997 Annex A, weighting W_k (vertical, seated): band limits f1, f2 (Hz),
+# acceleration-velocity transition f3, f4, Q4, upward step f5, Q5, f6, Q6.
+WK = dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35, q6=0.91)
+
+# Comfort bands of a_w (m/s^2): the overview seed's reading of ISO 2631-1 up to 0.9, then the
+# standard's higher bands.
+COMFORT = [(0.315, "not uncomfortable"), (0.63, "a little uncomfortable"), (0.9, "fairly uncomfortable"),
+           (1.6, "uncomfortable"), (2.5, "very uncomfortable"), (math.inf, "extremely uncomfortable")]
+
+BODY = ["body.w", "body.u", "body.v", "body.rollRate", "body.pitchRate", "body.heave"]
+
+
+def wk(f):
+    """Complex W_k weighting at frequencies `f` (Hz): band limiting (2nd-order Butterworth
+    high-pass f1 and low-pass f2), acceleration-velocity transition and upward step."""
+    s = 2j * np.pi * np.asarray(f, dtype=float)
+    w = {k: 2 * np.pi * v for k, v in WK.items() if k.startswith("f")}
+    q1 = 1 / math.sqrt(2)
+    hh = s ** 2 / (s ** 2 + w["f1"] * s / q1 + w["f1"] ** 2)
+    hl = w["f2"] ** 2 / (s ** 2 + w["f2"] * s / q1 + w["f2"] ** 2)
+    ht = (1 + s / w["f3"]) / (1 + s / (WK["q4"] * w["f4"]) + (s / w["f4"]) ** 2)
+    # Upward step: gain (f5/f6)^2 at low frequency, 1 at high frequency.
+    hs = (s ** 2 + w["f5"] * s / WK["q5"] + w["f5"] ** 2) / (s ** 2 + w["f6"] * s / WK["q6"] + w["f6"] ** 2)
+    return hh * hl * ht * hs
+
+
+def weighted_rms(a, dt):
+    """ISO 2631-1 weighted RMS a_w of the acceleration series `a` (m/s^2) sampled every `dt` s."""
+    a = np.asarray(a, dtype=float) - np.mean(a)
+    A = np.fft.rfft(a)
+    f = np.fft.rfftfreq(len(a), dt)
+    return float(np.sqrt(np.mean(np.fft.irfft(A * wk(f), len(a)) ** 2)))
+
+
+def comfort(aw):
+    return next(label for limit, label in COMFORT if aw < limit)
+
+
+def body_az(res, dt):
+    """Vertical acceleration of the sprung-mass CG in body axes, m/s^2."""
+    w = np.asarray(res["body.w"])
+    return np.gradient(w, dt) - np.asarray(res["body.pitchRate"]) * np.asarray(res["body.u"]) \
+        + np.asarray(res["body.rollRate"]) * np.asarray(res["body.v"])
+
+
+@dataclass
+class RideResult:
+    speed_kmh: float
+    road_class: str
+    aw: float
+    comfort: str
+    frequencies_hz: list
+    transmissibility: list
+
+    def lines(self):
+        k = int(np.argmax(self.transmissibility))
+        return [
+            f"ride at {self.speed_kmh:.1f} km/h",
+            f"ISO 8608 class {self.road_class}: a_w = {self.aw:.3f} m/s^2 (ISO 2631-1 W_k) -> {self.comfort}",
+            f"heave transmissibility peak {self.transmissibility[k]:.2f} at {self.frequencies_hz[k]:.2f} Hz",
+        ]
+
+    def as_dict(self):
+        return asdict(self)
+
+
+def _base(fmu, base, speed):
+    return {**base, "vehicle.initialSpeed": speed, "speed.mode": fmu.item("speed.mode", "hold")}
+
+
+def transmissibility(fmu, base, speed=20.0, amplitude=0.005, freqs=None, progress=None):
+    """Body heave acceleration over road acceleration for equal left/right sine roads."""
+    freqs = np.geomspace(0.5, 20.0, 14) if freqs is None else np.asarray(freqs)
+    out = []
+    dt = 1e-3
+    for f in freqs:
+        cycles = 8
+        settle = max(2.0, 4.0 / f)
+        stop = settle + cycles / f
+        sv = {**_base(fmu, base, speed), "road.profile": fmu.item("road.profile", "sine"),
+              "road.sine.amplitudeLeft": amplitude, "road.sine.amplitudeRight": amplitude, "road.sine.frequency": float(f)}
+        res = fmu.run(sv, stop, BODY, dt)
+        t = np.asarray(res["time"])
+        az = body_az(res, dt)
+        sel = t >= settle
+        # Least-squares amplitude of the response at the excitation frequency.
+        m = np.column_stack([np.sin(2 * np.pi * f * t[sel]), np.cos(2 * np.pi * f * t[sel]), np.ones(sel.sum())])
+        c = np.linalg.lstsq(m, az[sel], rcond=None)[0]
+        out.append(float(math.hypot(c[0], c[1]) / (amplitude * (2 * np.pi * f) ** 2)))
+        if progress:
+            progress.update(1)
+    return freqs, np.array(out)
+
+
+def iso_road_comfort(fmu, base, speed=80 / 3.6, road_class="C", duration=20.0, seed=1):
+    dt = 1e-3
+    sv = {**_base(fmu, base, speed), "road.profile": fmu.item("road.profile", "iso8608"),
+          "road.iso.class": "ABCDEFGH".index(road_class.upper()) + 1, "road.iso.seed": seed}
+    res = fmu.run(sv, duration, BODY, dt)
+    t = np.asarray(res["time"])
+    az = body_az(res, dt)[t > 2.0]
+    aw = weighted_rms(az, dt)
+    return aw, comfort(aw)
+
+
+def analyse(fmu=None, vehicle="passengerCar", speed=80 / 3.6, road_class="C", params=None, progress=None):
+    from .simulate import vehicle_values
+    fmu = fmu if isinstance(fmu, ChassisFMU) else ChassisFMU(fmu)
+    base = {**vehicle_values(fmu, vehicle), **(params or {})}
+    f, tr = transmissibility(fmu, base, progress=progress)
+    aw, label = iso_road_comfort(fmu, base, speed, road_class)
+    return RideResult(speed * 3.6, road_class.upper(), aw, label, list(map(float, f)), list(map(float, tr)))
