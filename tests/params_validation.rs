@@ -177,3 +177,88 @@ fn every_violation_is_reported_once_in_one_message_per_parameter() {
         f.errors()
     );
 }
+
+#[test]
+fn solid_axle_needs_an_axle_mass() {
+    check(
+        &[
+            Set::E("susp.rear.kind", "solidAxle"),
+            Set::R("susp.rear.unsprungMass", 0.0),
+        ],
+        "susp.rear.unsprungMass = 0: must be finite and > 0",
+    );
+}
+
+#[test]
+fn spring_table_forces_must_rise() {
+    check(
+        &[
+            Set::E("susp.rear.spring.kind", "table"),
+            Set::R("susp.rear.spring.tableForce[2]", -10.0),
+        ],
+        "= -10: must be greater than point 0 (0) (a rising characteristic)",
+    );
+}
+
+#[test]
+fn air_spring_pipe_needs_stiffness_and_mass() {
+    check(
+        &[
+            Set::E("susp.front.spring.kind", "air"),
+            Set::R("susp.front.air.pipeRate", 0.0),
+        ],
+        "susp.front.air.pipeRate = 0: must be finite and > 0",
+    );
+    check(
+        &[
+            Set::E("susp.front.spring.kind", "air"),
+            Set::R("susp.front.air.pipeMass", 0.0),
+        ],
+        "susp.front.air.pipeMass = 0: must be finite and > 0",
+    );
+}
+
+#[test]
+fn cg_height_must_leave_the_sprung_cg_above_ground() {
+    check(
+        &[
+            Set::R("vehicle.cgHeight", 0.05),
+            Set::R("susp.front.unsprungMass", 150.0),
+            Set::R("susp.rear.unsprungMass", 150.0),
+            Set::R("susp.front.rollCentreHeight", 0.0),
+            Set::R("susp.rear.rollCentreHeight", 0.0),
+        ],
+        "vehicle.cgHeight = 0.05: gives a sprung-mass CG height",
+    );
+}
+
+#[test]
+fn aerodynamic_lift_must_not_exceed_the_weight() {
+    check(
+        &[
+            Set::R("vehicle.initialSpeed", 100.0),
+            Set::R("aero.ClFront", 10.0),
+        ],
+        "susp.front: static spring load",
+    );
+}
+
+#[test]
+fn values_outside_the_table_range_are_refused_when_set() {
+    // The table's min/max guard every Real parameter at fmi2SetReal (so rules such as
+    // positive masses, inertias, stiffnesses, tracks and wheelbase hold before
+    // initialisation); the message names the variable, the value and the range.
+    let mut n = 0;
+    for v in parameters().filter(|v| matches!(v.accessor, fmi2::variable::Accessor::Real { .. })) {
+        let Some(lo) = v.min else { continue };
+        let bad = lo - 1.0 - lo.abs();
+        // A refused value puts the instance in the error state: one instance per variable.
+        let f = Fmu::new();
+        assert_eq!(f.set_real(v.name, bad), fmi2Error, "{}", v.name);
+        let e = f.errors();
+        let want = format!("{}: value {bad} outside the range [{lo}, ", v.name);
+        assert!(e.contains(&want), "{want:?} not in {e}");
+        n += 1;
+    }
+    assert!(n > 200, "{n} Real parameters checked");
+}
