@@ -9,6 +9,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 // Links the rlib, whose #[no_mangle] exports are declared below.
 use chassis as _;
+use chassis_bench::{AMPLITUDE, INITIAL_SPEED, OUTPUTS};
 
 struct Counting;
 
@@ -126,29 +127,6 @@ fn item(xml: &str, ty: &str, item: &str) -> c_int {
         .unwrap_or_else(|e| panic!("{ty}.{item}: {e}"))
 }
 
-const OUTPUTS: [&str; 20] = [
-    "body.ax",
-    "body.ay",
-    "body.sideslip",
-    "body.u",
-    "body.v",
-    "body.rollRate",
-    "body.yawRate",
-    "body.roll",
-    "body.pitch",
-    "body.X",
-    "body.Y",
-    "body.heading",
-    "steer.appliedSteeringWheelAngle",
-    "tyre.etaMax",
-    "axle.front.LTR",
-    "axle.rear.LTR",
-    "tyre.fl.Fz",
-    "tyre.fr.Fz",
-    "tyre.rl.Fz",
-    "tyre.rr.Fz",
-];
-
 /// (allocations in DoStep, allocations in GetReal) over a 4 s fishhook after 1 s of warm-up.
 fn count(h: f64) -> (u64, u64) {
     let xml = chassis::model_description_xml();
@@ -166,7 +144,7 @@ fn count(h: f64) -> (u64, u64) {
         vr(&xml, "vehicle.initialSpeed"),
         vr(&xml, "manoeuvre.amplitude"),
     ];
-    let real_values = [22.35, 3.0];
+    let real_values = [INITIAL_SPEED, AMPLITUDE];
     let ints = [vr(&xml, "manoeuvre.kind"), vr(&xml, "speed.mode")];
     let int_values = [
         item(&xml, "SteeringProgram", "fishhook"),

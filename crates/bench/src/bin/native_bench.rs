@@ -18,6 +18,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+use chassis_bench::{AMPLITUDE, INITIAL_SPEED, OUTPUTS};
+
 type Component = *mut c_void;
 type Status = c_int;
 const OK: Status = 0;
@@ -324,36 +326,6 @@ fn check(what: &str, s: Status) -> Result<(), String> {
         Err(format!("{what} returned status {s}"))
     }
 }
-
-/// The 20 outputs read at every communication point.
-const OUTPUTS: [&str; 20] = [
-    "body.ax",
-    "body.ay",
-    "body.sideslip",
-    "body.u",
-    "body.v",
-    "body.rollRate",
-    "body.yawRate",
-    "body.roll",
-    "body.pitch",
-    "body.X",
-    "body.Y",
-    "body.heading",
-    "steer.appliedSteeringWheelAngle",
-    "tyre.etaMax",
-    "axle.front.LTR",
-    "axle.rear.LTR",
-    "tyre.fl.Fz",
-    "tyre.fr.Fz",
-    "tyre.rl.Fz",
-    "tyre.rr.Fz",
-];
-
-/// 50 mph, m/s.
-const INITIAL_SPEED: f64 = 22.35;
-/// Steering-wheel amplitude of the fishhook, rad (the figure, not pi).
-#[allow(clippy::approx_constant)]
-const AMPLITUDE: f64 = 3.14;
 
 /// The fishhook set-up, by name.
 struct Scenario {
