@@ -127,6 +127,9 @@ pub struct Outputs {
     pub spring_force: [f64; 4],
     /// Damper force (after damperScale), N, positive pushes body up [`susp.<c>.damperForce`].
     pub damper_force: [f64; 4],
+    /// Jacking force of the suspension links on the body, `-sign(y) F_Y tan(gamma)` (Hac eq
+    /// 1, Fig 7), N, positive lifts the body; 0 for a solid axle [`susp.<c>.jackingForce`].
+    pub jacking_force: [f64; 4],
     /// Absolute air-spring pressure, Pa (0 when no air spring) [`susp.<c>.airPressure`].
     pub air_pressure: [f64; 4],
     /// Load transfer ratio `(Fz_left - Fz_right)/(Fz_left + Fz_right)` (truck eq 2.16,

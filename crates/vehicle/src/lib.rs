@@ -325,6 +325,7 @@ impl Vehicle {
             o.susp_travel[i] = e.travel[i];
             o.spring_force[i] = e.spring[i];
             o.damper_force[i] = e.damper[i];
+            o.jacking_force[i] = e.jack[i];
             let s = &self.params.susp[i / 2].spring;
             o.air_pressure[i] = if s.kind == SpringKind::Air {
                 // Bag pressure equivalent to the spring force, truck eq 2.7.

@@ -104,6 +104,8 @@ pub struct Eval {
     pub spring: [f64; 4],
     pub damper: [f64; 4],
     pub kingpin: [f64; 4],
+    /// Jacking force on the body per corner (Hac eq 1), N, positive up.
+    pub jack: [f64; 4],
     /// Body-axis accelerations du/dt, dv/dt, dw/dt.
     pub udot: f64,
     pub vdot: f64,
@@ -426,6 +428,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         let fyy = s * e.fx[i] + c * e.fy[i];
         fxy[i] = [fxx, fyy];
         fjack[i] = d.jack[i] * fyy;
+        e.jack[i] = fjack[i];
         // Anti-dive/anti-squat: links carry `f` of the pitch load transfer of this force.
         let sign = if k == 0 { -1.0 } else { 1.0 };
         fanti[i] = sign * p.susp[k].anti_pitch * fxx * h / l;

@@ -67,6 +67,10 @@ fn raised_roll_centres_lift_the_body_by_the_jacking_force() {
         100.0 * (v.out.heave / predicted - 1.0)
     );
     assert!(predicted > 1e-3);
+    // The reported jacking forces are Hac eq 1 at each corner: outer up, inner down.
+    assert!(v.out.jacking_force[1] > 0.0 && v.out.jacking_force[0] < 0.0);
+    let net: f64 = v.out.jacking_force.iter().sum();
+    assert!(net > 0.0);
     assert!(common::rel(v.out.heave, predicted) < 0.10);
 }
 
