@@ -60,6 +60,9 @@ class Summary:
     eta_max: float
     two_wheel_lift_off: bool
     mechanism: str
+    # Time the FMU ended the run before its planned end (fmi2Discard: beyond the model's
+    # validity, e.g. |roll| past vehicle.rollLimit in a rollover), None if it ran to the end.
+    stopped_at_s: float = None
     swd_yaw_rate_ratio_1000: float = None
     swd_yaw_rate_ratio_1750: float = None
     swd_lateral_displacement_m: float = None
@@ -78,6 +81,9 @@ class Summary:
             f"two-wheel lift-off   {'yes' if self.two_wheel_lift_off else 'no'}",
             f"mechanism            {self.mechanism}",
         ]
+        if self.stopped_at_s is not None:
+            out.append(f"run ended at         {self.stopped_at_s:.2f} s by the FMU: beyond the model's validity "
+                       "(roll past vehicle.rollLimit); peaks include the tip-over")
         if self.swd_yaw_rate_ratio_1000 is not None:
             out += [
                 f"SWD yaw ratio 1.0 s  {self.swd_yaw_rate_ratio_1000:.3f} (FMVSS 126: <= 0.35)",
@@ -166,7 +172,11 @@ def simulate(vehicle="smallSuv", manoeuvre="fishhook", speed=50 * 0.44704, ampli
         sv["manoeuvre.dwellTime"] = 0.5
     stop = duration(fmu, m, amplitude, start)
     res = fmu.run(sv, stop, RECORD + MONITORS, output_interval)
-    return res, summarise(fmu, res, vehicle, manoeuvre, speed, amplitude)
+    s = summarise(fmu, res, vehicle, manoeuvre, speed, amplitude)
+    t_end = float(res["time"][-1])
+    if t_end < stop - 1e-6:
+        s.stopped_at_s = t_end
+    return res, s
 
 
 def summarise(fmu, res, vehicle, manoeuvre, speed, amplitude):
