@@ -11,6 +11,7 @@
 //!                                                              5 s runs/s: reset vs instantiate
 //!   native-bench steps      --fmu PATH --steps N               N steps of 1 ms (for profilers)
 //!   native-bench floor      --fmu PATH [--steps N]             DoStep+GetReal(1) on a trivial FMU
+//!   native-bench scenario                                      the fishhook set-up, for the Python benches
 
 use std::collections::HashMap;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
@@ -691,8 +692,20 @@ fn cmd_floor(a: &Args) -> Result<(), String> {
     Ok(())
 }
 
+/// The set-up as `name=value` lines, so the Python benches use the same start values and
+/// outputs (Enumeration items by name).
+fn cmd_scenario() -> Result<(), String> {
+    println!("vehicle.initialSpeed={INITIAL_SPEED}");
+    println!("manoeuvre.amplitude={AMPLITUDE}");
+    println!("manoeuvre.kind=fishhook");
+    println!("speed.mode=releaseAtStart");
+    println!("outputs={}", OUTPUTS.join(","));
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let result = parse_args().and_then(|a| match a.cmd.as_str() {
+        "scenario" => cmd_scenario(),
         "run" => cmd_run(&a),
         "throughput" => cmd_throughput(&a),
         "steps" => cmd_steps(&a),
