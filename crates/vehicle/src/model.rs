@@ -90,9 +90,15 @@ pub struct Derived {
     pub z_static: f64,
 }
 
-/// Per-evaluation results kept for the outputs.
+/// What the geometric steer angles depend on (steering-wheel angle, rear angle, ratio,
+/// Ackermann factor, front track, wheelbase) and the `(angle, sin, cos)` per wheel.
+pub type SteerCache = ([f64; 6], [(f64, f64, f64); 4]);
+
+/// Per-evaluation results kept for the outputs, and a cache of the geometric steer angles
+/// (they depend on inputs only, which are constant over an `advance_to`).
 #[derive(Clone, Debug, Default)]
 pub struct Eval {
+    pub steer_cache: Option<SteerCache>,
     pub delta: [f64; 4],
     pub fx: [f64; 4],
     pub fy: [f64; 4],
@@ -365,11 +371,26 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     }
 
     // --- Steering (geometric), tyre forces, compliance steer (Hac eq 18). ---
-    let d0 = inp.steering_wheel_angle / p.steer.ratio;
-    let front = ackermann(d0, p.steer.ackermann, p.susp[0].track, p.vehicle.wheelbase);
-    let (rs, rc) = inp.rear_steer_angle.sin_cos();
-    let rear = (inp.rear_steer_angle, rs, rc);
-    let geom = [front[0], front[1], rear, rear];
+    let key = [
+        inp.steering_wheel_angle,
+        inp.rear_steer_angle,
+        p.steer.ratio,
+        p.steer.ackermann,
+        p.susp[0].track,
+        p.vehicle.wheelbase,
+    ];
+    let geom = match e.steer_cache {
+        Some((k, g)) if k == key => g,
+        _ => {
+            let d0 = inp.steering_wheel_angle / p.steer.ratio;
+            let front = ackermann(d0, p.steer.ackermann, p.susp[0].track, p.vehicle.wheelbase);
+            let (rs, rc) = inp.rear_steer_angle.sin_cos();
+            let rear = (inp.rear_steer_angle, rs, rc);
+            let g = [front[0], front[1], rear, rear];
+            e.steer_cache = Some((key, g));
+            g
+        }
+    };
     for i in 0..4 {
         let k = corner_axle(i);
         let (_, s, c) = geom[i];
