@@ -116,7 +116,8 @@ pub struct Vehicle {
     #[serde(skip)]
     eval: model::Eval,
     /// `f(state)` from the last output refresh, with the inputs and parameters it was
-    /// computed with: the first RK4 stage of the next `advance_to` when they are unchanged.
+    /// computed with (None once the state has changed): the first stage of the next
+    /// `advance_to` when they are unchanged, and a refresh that can be skipped.
     #[serde(skip)]
     dx: Vec<f64>,
     #[serde(skip)]
@@ -162,6 +163,8 @@ impl Vehicle {
         model::refine_static(&self.params, &mut self.derived, &self.inputs, &mut x)?;
         self.state = x;
         self.time = t0;
+        self.dx_for = None;
+        self.eval = model::Eval::default();
         self.solver = Solver::from_params(&self.params.solver);
         self.initialised = true;
         self.refresh_outputs();
@@ -211,6 +214,8 @@ impl Vehicle {
             check,
             cached,
         );
+        // The state moved: the cached derivative no longer describes it.
+        self.dx_for = None;
         self.refresh_outputs();
         match res {
             Ok(()) => Ok(()),
@@ -259,7 +264,11 @@ impl Vehicle {
     }
 
     /// Recomputes the outputs from the current state and inputs.
+    /// Cheap when nothing changed since the last refresh (same state, inputs, parameters).
     pub fn refresh_outputs(&mut self) {
+        if matches!(&self.dx_for, Some((i, p)) if *i == self.inputs && *p == self.params) {
+            return;
+        }
         if self.dx.len() != N_STATES {
             self.dx = vec![0.0; N_STATES];
         }

@@ -84,3 +84,22 @@ fn a_copied_vehicle_continues_identically() {
     assert_eq!(a.state(), b.state());
     assert_eq!(a.out, b.out);
 }
+
+#[test]
+fn reinitialising_resets_state_and_outputs() {
+    let p = Params {
+        initial_speed: 15.0,
+        ..Default::default()
+    };
+    let mut v = common::init(p);
+    let fresh = v.out.clone();
+    v.inputs.steering_wheel_angle = 0.5;
+    v.advance_to(2.0).expect("run");
+    v.inputs.steering_wheel_angle = 0.0;
+    v.initialise(0.0).expect("again");
+    assert_eq!(v.time(), 0.0);
+    assert_eq!(v.out, fresh);
+    // A refresh with nothing changed leaves the outputs as they are.
+    v.refresh_outputs();
+    assert_eq!(v.out, fresh);
+}
