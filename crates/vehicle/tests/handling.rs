@@ -53,7 +53,7 @@ fn steady_yaw_rate_follows_bicycle_model_below_and_above_characteristic_speed() 
         );
         assert!(common::rel(r, r_theory) < 0.02);
         assert!(
-            common::rel(k_run, k) < 0.05,
+            common::rel(k_run, k) < 0.02,
             "understeer gradient {k_run} vs {k}"
         );
     }
