@@ -123,12 +123,19 @@ impl Simulation {
         let h = self.vehicle.params.solver.step;
         // Grid points closer than this to t_end count as t_end (importers accumulate t += h).
         let eps = 1e-9 * h;
+        let mut stepped = false;
         loop {
             let t = self.vehicle.time();
             if t >= t_end - eps {
-                // Outputs at the communication point show the inputs in force there.
+                // Outputs at the communication point show the inputs in force there. After a
+                // step the vehicle has refreshed them for this state with that step's inputs:
+                // only when the programs change the inputs here do they need another
+                // evaluation (outputs are a function of parameters, state and inputs alone).
+                let last_step_inputs = self.vehicle.inputs.clone();
                 self.apply_commands(t);
-                self.vehicle.refresh_outputs();
+                if !stepped || self.vehicle.inputs != last_step_inputs {
+                    self.vehicle.refresh_outputs();
+                }
                 return Ok(());
             }
             let next_grid = self.grid_start + (self.grid_index + 1) as f64 * h;
@@ -140,6 +147,7 @@ impl Simulation {
             let fb = self.feedback();
             self.apply_commands(t);
             self.vehicle.advance_to(t_next)?;
+            stepped = true;
             self.program.advance(t, t_next - t, fb);
             if on_grid {
                 self.grid_index += 1;
