@@ -174,6 +174,17 @@ impl Vehicle {
     /// Integrates to `t_end` with the selected solver (inputs held), then refreshes the
     /// outputs. On error the last good state and its time are kept (and output).
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
+        let res = self.integrate_to(t_end);
+        self.refresh_outputs();
+        res
+    }
+
+    /// As [`Vehicle::advance_to`] but leaves `out` as it was: call
+    /// [`Vehicle::refresh_outputs`] before reading it. A driver that changes the inputs
+    /// every internal step saves one RHS evaluation per step by integrating, setting the
+    /// next step's inputs, then refreshing: that refresh is reused as the next step's first
+    /// stage.
+    pub fn integrate_to(&mut self, t_end: f64) -> Result<(), SimError> {
         if !self.initialised {
             return Err(SimError::NotInitialised);
         }
@@ -216,7 +227,6 @@ impl Vehicle {
         );
         // The state moved: the cached derivative no longer describes it.
         self.dx_for = None;
-        self.refresh_outputs();
         match res {
             Ok(()) => Ok(()),
             Err(SolverError::Rejected {

@@ -103,3 +103,27 @@ fn reinitialising_resets_state_and_outputs() {
     v.refresh_outputs();
     assert_eq!(v.out, fresh);
 }
+
+#[test]
+fn integrate_then_refresh_equals_advance() {
+    let p = Params {
+        initial_speed: 20.0,
+        ..Default::default()
+    };
+    let mut a = common::init(p.clone());
+    let mut b = common::init(p);
+    // Inputs change every step, as a built-in program makes them: the ones in force over
+    // the step ending at t.
+    let sw = |t: f64| 0.5 * (3.0 * t).sin();
+    b.inputs.steering_wheel_angle = sw(0.001);
+    for k in 1..=200 {
+        let t = k as f64 * 0.001;
+        a.inputs.steering_wheel_angle = sw(t);
+        a.advance_to(t).expect("a");
+        b.integrate_to(t).expect("b");
+        b.inputs.steering_wheel_angle = sw((k + 1) as f64 * 0.001);
+        b.refresh_outputs();
+    }
+    assert_eq!(a.state(), b.state());
+    assert_eq!(a.time(), b.time());
+}
