@@ -97,3 +97,28 @@ def test_speed_control_holds_80_kmh_in_a_steady_turn(fmu_path, variables):
     # Without the controller the same turn loses more than that.
     free = run(fmu_path, 12.0, {**sv, "speed.mode": enum(variables, "speed.mode", "external")}, 0.05)
     assert free["body.speed"][-1] * 3.6 < 79.0
+
+
+@pytest.mark.parametrize("surface, speed_kmh, expected", [
+    ("dryAsphalt", 30, {"stable"}),
+    ("dryAsphalt", 40, {"rolloverWarning"}),
+    ("dryAsphalt", 50, {"wheelLiftOff", "combined"}),
+    ("wetGravel", 50, {"sideSlip"}),
+    ("ice", 50, {"sideSlip"}),
+])
+def test_truck_j_turn_mechanism_follows_the_truck_paper(fmu_path, variables, surface, speed_kmh, expected):
+    """Truck sec 3: 120 deg J-turn; rollover on dry asphalt from 40 km/h (wheel lift-off from
+    50), side-slip on wet gravel and ice."""
+    sv = {"vehicle.preset": enum(variables, "vehicle.preset", "truck"), "vehicle.initialSpeed": speed_kmh / 3.6,
+          "manoeuvre.kind": enum(variables, "manoeuvre.kind", "jTurn"), "manoeuvre.amplitude": math.radians(120.0),
+          "manoeuvre.startTime": 1.0, "speed.mode": enum(variables, "speed.mode", "hold")}
+    for c in ("fl", "fr", "rl", "rr"):
+        sv[f"tyre.{c}.surface"] = enum(variables, f"tyre.{c}.surface", surface)
+    res = run(fmu_path, 7.0, sv, 0.05)
+    items = {int(i.value): i.name for i in variables["monitor.mechanism"].declaredType.items}
+    assert items[int(res["monitor.mechanism"][-1])] in expected
+    if surface != "dryAsphalt":
+        assert res["monitor.front.maxAbsLTR"][-1] < 0.8
+        assert res["monitor.maxEta"][-1] >= 1.0 - 1e-6
+    # The front (leaf-sprung) axle transfers more load than the air-sprung rear (truck sec 3.2).
+    assert res["monitor.front.maxAbsLTR"][-1] > res["monitor.rear.maxAbsLTR"][-1] or res["monitor.front.maxAbsLTR"][-1] == 1.0
