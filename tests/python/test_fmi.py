@@ -191,3 +191,42 @@ def test_instantiate_fmu_reset_gives_start_values(fmu_path, md):
     fmu.freeInstance()
     for name in OUTPUTS:
         assert np.array_equal(res1[name], res2[name])
+
+
+def test_rollover_past_the_roll_limit_is_discarded_at_the_last_good_time(unzipped, md):
+    """The small SUV rolls over in a 50 mph fishhook: DoStep returns fmi2Discard, the last
+    successful time says where, fmi2Terminated says it cannot go on, the state stays at the
+    last good point (roll within the limit, everything finite), and a further DoStep is refused."""
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2Terminated, fmi2True
+
+    d, guid, vr = unzipped
+    items = {v.name: {i.name: int(i.value) for i in v.declaredType.items} for v in md.modelVariables if v.type == "Enumeration"}
+    s = FMU2Slave(guid=guid, unzipDirectory=d, modelIdentifier="Chassis", instanceName="rollover")
+    s.instantiate()
+    s.setInteger([vr["vehicle.preset"], vr["manoeuvre.kind"], vr["speed.mode"]],
+                 [items["vehicle.preset"]["smallSuv"], items["manoeuvre.kind"]["fishhook"], items["speed.mode"]["releaseAtStart"]])
+    s.setReal([vr["vehicle.initialSpeed"], vr["manoeuvre.amplitude"], vr["vehicle.rollLimit"]], [22.352, 2.6, 0.8])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    h, status, k = 0.01, None, 0
+    while k < 1000:
+        try:
+            s.doStep(k * h, h)
+        except FMICallException as e:
+            status = e.status
+            break
+        k += 1
+    assert status == fmi2Discard
+    last = s.getRealStatus(fmi2LastSuccessfulTime)
+    assert 1.0 < last < 10.0
+    assert last == pytest.approx(s.getReal([vr["time"]])[0])
+    assert s.getBooleanStatus(fmi2Terminated) == fmi2True
+    roll, ay = s.getReal([vr["body.roll"], vr["body.ay"]])
+    assert abs(roll) <= 0.8 and np.isfinite(ay)
+    assert s.getBoolean([vr["monitor.twoWheelLiftOff"]])[0]
+    with pytest.raises(FMICallException):
+        s.doStep(last, h)
+    s.terminate()
+    s.freeInstance()
