@@ -8,7 +8,7 @@
 
 use manoeuvre::{Feedback, Program, ProgramParams, Sample, SpeedPlant};
 use serde::{Deserialize, Serialize};
-use vehicle::{Inputs, SimError, Vehicle};
+use vehicle::{idx, Inputs, SimError, Vehicle};
 
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Simulation {
@@ -74,11 +74,13 @@ impl Simulation {
         }
     }
 
+    /// The programs' feedback, read from the state (the outputs `u` and `roll_rate` are
+    /// these states), so it is current also before the outputs are refreshed.
     fn feedback(&self) -> Feedback {
-        let out = &self.vehicle.out;
+        let x = |k: usize| self.vehicle.state().get(k).copied().unwrap_or(f64::NAN);
         Feedback {
-            u: out.u,
-            roll_rate: out.roll_rate,
+            u: x(idx::U),
+            roll_rate: x(idx::P),
         }
     }
 
@@ -119,23 +121,23 @@ impl Simulation {
 
     /// Advance to `t_end` through the internal grid. On error the vehicle keeps the last
     /// good state and time.
+    ///
+    /// After each internal step the programs set the inputs in force from the new grid
+    /// point on and the outputs are evaluated with them, so a grid sample shows what a
+    /// communication point there shows; that evaluation is also the next step's first
+    /// stage (the vehicle reuses it while state, inputs and parameters are unchanged), and
+    /// a communication point costs no extra evaluation.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
         let h = self.vehicle.params.solver.step;
         // Grid points closer than this to t_end count as t_end (importers accumulate t += h).
         let eps = 1e-9 * h;
-        let mut stepped = false;
         loop {
             let t = self.vehicle.time();
             if t >= t_end - eps {
-                // Outputs at the communication point show the inputs in force there. After a
-                // step the vehicle has refreshed them for this state with that step's inputs:
-                // only when the programs change the inputs here do they need another
-                // evaluation (outputs are a function of parameters, state and inputs alone).
-                let last_step_inputs = self.vehicle.inputs.clone();
+                // Outputs at the communication point show the inputs in force there (the
+                // importer may have changed the external inputs since the last step).
                 self.apply_commands(t);
-                if !stepped || self.vehicle.inputs != last_step_inputs {
-                    self.vehicle.refresh_outputs();
-                }
+                self.vehicle.refresh_outputs();
                 return Ok(());
             }
             let next_grid = self.grid_start + (self.grid_index + 1) as f64 * h;
@@ -146,12 +148,16 @@ impl Simulation {
             };
             let fb = self.feedback();
             self.apply_commands(t);
-            self.vehicle.advance_to(t_next)?;
-            stepped = true;
+            if let Err(e) = self.vehicle.integrate_to(t_next) {
+                self.vehicle.refresh_outputs();
+                return Err(e);
+            }
             self.program.advance(t, t_next - t, fb);
             if on_grid {
                 self.grid_index += 1;
             }
+            self.apply_commands(self.vehicle.time());
+            self.vehicle.refresh_outputs();
             let s = self.sample();
             self.program.observe(&s);
         }
