@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{9ebfc925-7376-61e3-2dbd-e41f909a15ce}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{eea738bc-53bd-ae25-43e0-0ba6fbbdc382}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Chassis" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -1639,302 +1639,318 @@
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- 365 -->
-    <ScalarVariable name="tyre.fr.Fx" valueReference="21100" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.fl.jackingForce" valueReference="21024" description="Jacking force of the links on the body, F_y tan(gamma) (Hac eq 1), positive lifts" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 366 -->
-    <ScalarVariable name="tyre.fr.Fy" valueReference="21101" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.Fx" valueReference="21100" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 367 -->
-    <ScalarVariable name="tyre.fr.Fz" valueReference="21102" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.fr.Fy" valueReference="21101" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 368 -->
+    <ScalarVariable name="tyre.fr.Fz" valueReference="21102" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 369 -->
     <ScalarVariable name="tyre.fr.Mz" valueReference="21103" description="Tyre aligning moment" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 369 -->
+    <!-- 370 -->
     <ScalarVariable name="tyre.fr.slipRatio" valueReference="21104" description="Lagged longitudinal slip ratio" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 370 -->
+    <!-- 371 -->
     <ScalarVariable name="tyre.fr.slipAngle" valueReference="21105" description="Lagged slip angle, positive gives positive Fy" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 371 -->
+    <!-- 372 -->
     <ScalarVariable name="tyre.fr.contactGap" valueReference="21106" description="Gap between tyre and road (0 in contact)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 372 -->
+    <!-- 373 -->
     <ScalarVariable name="tyre.fr.eta" valueReference="21107" description="Friction utilisation hypot(Fx, Fy)/(mu_peak Fz) (truck eq 2.17)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 373 -->
+    <!-- 374 -->
     <ScalarVariable name="tyre.fr.liftOff" valueReference="21108" description="Wheel lifted off the road (Fz = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 374 -->
+    <!-- 375 -->
     <ScalarVariable name="wheel.fr.omega" valueReference="21110" description="Wheel spin speed, positive rolling forward" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 375 -->
+    <!-- 376 -->
     <ScalarVariable name="steer.fr.angle" valueReference="21111" description="Road-wheel steer angle after Ackermann and compliance" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 376 -->
+    <!-- 377 -->
     <ScalarVariable name="susp.fr.travel" valueReference="21120" description="Suspension travel from static, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 377 -->
+    <!-- 378 -->
     <ScalarVariable name="susp.fr.springForce" valueReference="21121" description="Spring force incl. preload and stops, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 378 -->
+    <!-- 379 -->
     <ScalarVariable name="susp.fr.damperForce" valueReference="21122" description="Damper force, positive pushes the body up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 379 -->
+    <!-- 380 -->
     <ScalarVariable name="susp.fr.airPressure" valueReference="21123" description="Absolute air-spring pressure (0 without air spring)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- 380 -->
-    <ScalarVariable name="tyre.rl.Fx" valueReference="21200" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
     <!-- 381 -->
-    <ScalarVariable name="tyre.rl.Fy" valueReference="21201" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.fr.jackingForce" valueReference="21124" description="Jacking force of the links on the body, F_y tan(gamma) (Hac eq 1), positive lifts" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 382 -->
-    <ScalarVariable name="tyre.rl.Fz" valueReference="21202" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rl.Fx" valueReference="21200" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 383 -->
+    <ScalarVariable name="tyre.rl.Fy" valueReference="21201" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 384 -->
+    <ScalarVariable name="tyre.rl.Fz" valueReference="21202" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 385 -->
     <ScalarVariable name="tyre.rl.Mz" valueReference="21203" description="Tyre aligning moment" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 384 -->
+    <!-- 386 -->
     <ScalarVariable name="tyre.rl.slipRatio" valueReference="21204" description="Lagged longitudinal slip ratio" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 385 -->
+    <!-- 387 -->
     <ScalarVariable name="tyre.rl.slipAngle" valueReference="21205" description="Lagged slip angle, positive gives positive Fy" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 386 -->
+    <!-- 388 -->
     <ScalarVariable name="tyre.rl.contactGap" valueReference="21206" description="Gap between tyre and road (0 in contact)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 387 -->
+    <!-- 389 -->
     <ScalarVariable name="tyre.rl.eta" valueReference="21207" description="Friction utilisation hypot(Fx, Fy)/(mu_peak Fz) (truck eq 2.17)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 388 -->
+    <!-- 390 -->
     <ScalarVariable name="tyre.rl.liftOff" valueReference="21208" description="Wheel lifted off the road (Fz = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 389 -->
+    <!-- 391 -->
     <ScalarVariable name="wheel.rl.omega" valueReference="21210" description="Wheel spin speed, positive rolling forward" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 390 -->
+    <!-- 392 -->
     <ScalarVariable name="steer.rl.angle" valueReference="21211" description="Road-wheel steer angle after Ackermann and compliance" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 391 -->
+    <!-- 393 -->
     <ScalarVariable name="susp.rl.travel" valueReference="21220" description="Suspension travel from static, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 392 -->
+    <!-- 394 -->
     <ScalarVariable name="susp.rl.springForce" valueReference="21221" description="Spring force incl. preload and stops, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 393 -->
+    <!-- 395 -->
     <ScalarVariable name="susp.rl.damperForce" valueReference="21222" description="Damper force, positive pushes the body up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 394 -->
+    <!-- 396 -->
     <ScalarVariable name="susp.rl.airPressure" valueReference="21223" description="Absolute air-spring pressure (0 without air spring)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- 395 -->
-    <ScalarVariable name="tyre.rr.Fx" valueReference="21300" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- 396 -->
-    <ScalarVariable name="tyre.rr.Fy" valueReference="21301" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
     <!-- 397 -->
-    <ScalarVariable name="tyre.rr.Fz" valueReference="21302" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp.rl.jackingForce" valueReference="21224" description="Jacking force of the links on the body, F_y tan(gamma) (Hac eq 1), positive lifts" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 398 -->
+    <ScalarVariable name="tyre.rr.Fx" valueReference="21300" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 399 -->
+    <ScalarVariable name="tyre.rr.Fy" valueReference="21301" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 400 -->
+    <ScalarVariable name="tyre.rr.Fz" valueReference="21302" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 401 -->
     <ScalarVariable name="tyre.rr.Mz" valueReference="21303" description="Tyre aligning moment" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 399 -->
+    <!-- 402 -->
     <ScalarVariable name="tyre.rr.slipRatio" valueReference="21304" description="Lagged longitudinal slip ratio" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 400 -->
+    <!-- 403 -->
     <ScalarVariable name="tyre.rr.slipAngle" valueReference="21305" description="Lagged slip angle, positive gives positive Fy" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 401 -->
+    <!-- 404 -->
     <ScalarVariable name="tyre.rr.contactGap" valueReference="21306" description="Gap between tyre and road (0 in contact)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 402 -->
+    <!-- 405 -->
     <ScalarVariable name="tyre.rr.eta" valueReference="21307" description="Friction utilisation hypot(Fx, Fy)/(mu_peak Fz) (truck eq 2.17)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 403 -->
+    <!-- 406 -->
     <ScalarVariable name="tyre.rr.liftOff" valueReference="21308" description="Wheel lifted off the road (Fz = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 404 -->
+    <!-- 407 -->
     <ScalarVariable name="wheel.rr.omega" valueReference="21310" description="Wheel spin speed, positive rolling forward" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 405 -->
+    <!-- 408 -->
     <ScalarVariable name="steer.rr.angle" valueReference="21311" description="Road-wheel steer angle after Ackermann and compliance" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 406 -->
+    <!-- 409 -->
     <ScalarVariable name="susp.rr.travel" valueReference="21320" description="Suspension travel from static, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 407 -->
+    <!-- 410 -->
     <ScalarVariable name="susp.rr.springForce" valueReference="21321" description="Spring force incl. preload and stops, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 408 -->
+    <!-- 411 -->
     <ScalarVariable name="susp.rr.damperForce" valueReference="21322" description="Damper force, positive pushes the body up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 409 -->
+    <!-- 412 -->
     <ScalarVariable name="susp.rr.airPressure" valueReference="21323" description="Absolute air-spring pressure (0 without air spring)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- 410 -->
+    <!-- 413 -->
+    <ScalarVariable name="susp.rr.jackingForce" valueReference="21324" description="Jacking force of the links on the body, F_y tan(gamma) (Hac eq 1), positive lifts" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 414 -->
     <ScalarVariable name="vehicle.preset" valueReference="50" description="Vehicle preset the parameters start from (overridden by vehicle.file keys and single parameters)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="VehiclePreset" start="1"/>
     </ScalarVariable>
-    <!-- 411 -->
+    <!-- 415 -->
     <ScalarVariable name="vehicle.file" valueReference="51" description="Vehicle file (JSON, keys are parameter names), absolute or relative to the FMU resources, e.g. vehicles/truck.json; empty = none" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- 412 -->
+    <!-- 416 -->
     <ScalarVariable name="vehicle.estimateInertia" valueReference="52" description="Estimate CG height (0.39 roof height, Allen Fig 8) and body inertias (Allen eq 18) from wheelbase, track, roof height and mass" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 413 -->
+    <!-- 417 -->
     <ScalarVariable name="vehicle.roofHeight" valueReference="53" description="Roof height above ground, input of the inertia estimate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.3" max="6" start="1.41"/>
     </ScalarVariable>
-    <!-- 414 -->
+    <!-- 418 -->
     <ScalarVariable name="vehicle.sprungMass" valueReference="5000" description="Sprung mass: total less the unsprung masses" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- 415 -->
+    <!-- 419 -->
     <ScalarVariable name="vehicle.frontWeightShare" valueReference="5001" description="Front axle load over the total weight" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 416 -->
+    <!-- 420 -->
     <ScalarVariable name="vehicle.staticStabilityFactor" valueReference="5002" description="Static stability factor T/(2 H_cg), mean track (Allen eq 14)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 417 -->
+    <!-- 421 -->
     <ScalarVariable name="vehicle.cgToContact" valueReference="5003" description="Distance e from the CG to the tyre contact line, hypot(H_cg, T/2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 418 -->
+    <!-- 422 -->
     <ScalarVariable name="vehicle.rollDivergenceTime" valueReference="5004" description="Roll divergence time constant sqrt(I&apos;_x/(sqrt(2) m g e)) (Allen eq 13)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 419 -->
+    <!-- 423 -->
     <ScalarVariable name="vehicle.understeerGradient" valueReference="5005" description="Understeer gradient from the axle cornering stiffnesses and steer compliance (Allen eqs 9-10)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
-    <!-- 420 -->
+    <!-- 424 -->
     <ScalarVariable name="vehicle.characteristicSpeed" valueReference="5006" description="sqrt(L/|K|): characteristic speed (understeer) or critical speed (oversteer); 0 = neutral" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- 421 -->
+    <!-- 425 -->
     <ScalarVariable name="vehicle.rollGradient" valueReference="5007" description="Steady-state body roll per lateral acceleration, roll axis with tyre compliance" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
-    <!-- 422 -->
+    <!-- 426 -->
     <ScalarVariable name="vehicle.frontRollStiffnessShare" valueReference="5008" description="Front share of the suspension roll stiffness" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 423 -->
+    <!-- 427 -->
     <ScalarVariable name="vehicle.IxxTotal" valueReference="5009" description="Roll inertia of the whole vehicle about its CG" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- 424 -->
+    <!-- 428 -->
     <ScalarVariable name="vehicle.IyyTotal" valueReference="5010" description="Pitch inertia of the whole vehicle about its CG" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- 425 -->
+    <!-- 429 -->
     <ScalarVariable name="vehicle.IzzTotal" valueReference="5011" description="Yaw inertia of the whole vehicle about its CG" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- 426 -->
+    <!-- 430 -->
     <ScalarVariable name="tyre.fl.FzStatic" valueReference="5040" description="Static tyre load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 427 -->
+    <!-- 431 -->
     <ScalarVariable name="tyre.fr.FzStatic" valueReference="5041" description="Static tyre load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 428 -->
+    <!-- 432 -->
     <ScalarVariable name="tyre.rl.FzStatic" valueReference="5042" description="Static tyre load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 429 -->
+    <!-- 433 -->
     <ScalarVariable name="tyre.rr.FzStatic" valueReference="5043" description="Static tyre load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 430 -->
+    <!-- 434 -->
     <ScalarVariable name="axle.front.staticLoad" valueReference="5020" description="Static axle load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 431 -->
+    <!-- 435 -->
     <ScalarVariable name="axle.front.corneringStiffness" valueReference="5021" description="Axle cornering stiffness, tyre law linearised at the static load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
-    <!-- 432 -->
+    <!-- 436 -->
     <ScalarVariable name="axle.front.rollStiffness" valueReference="5022" description="Suspension roll stiffness (springs and anti-roll bar)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <!-- 433 -->
+    <!-- 437 -->
     <ScalarVariable name="axle.front.rideFrequency" valueReference="5023" description="Body bounce natural frequency, spring and tyre in series" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 434 -->
+    <!-- 438 -->
     <ScalarVariable name="axle.front.rideDamping" valueReference="5024" description="Damping ratio of the body bounce mode" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 435 -->
+    <!-- 439 -->
     <ScalarVariable name="axle.rear.staticLoad" valueReference="5030" description="Static axle load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 436 -->
+    <!-- 440 -->
     <ScalarVariable name="axle.rear.corneringStiffness" valueReference="5031" description="Axle cornering stiffness, tyre law linearised at the static load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
-    <!-- 437 -->
+    <!-- 441 -->
     <ScalarVariable name="axle.rear.rollStiffness" valueReference="5032" description="Suspension roll stiffness (springs and anti-roll bar)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <!-- 438 -->
+    <!-- 442 -->
     <ScalarVariable name="axle.rear.rideFrequency" valueReference="5033" description="Body bounce natural frequency, spring and tyre in series" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 439 -->
+    <!-- 443 -->
     <ScalarVariable name="axle.rear.rideDamping" valueReference="5034" description="Damping ratio of the body bounce mode" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
@@ -2043,6 +2059,10 @@
       <Unknown index="407"/>
       <Unknown index="408"/>
       <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="60"/>
@@ -2147,10 +2167,10 @@
       <Unknown index="407"/>
       <Unknown index="408"/>
       <Unknown index="409"/>
-      <Unknown index="414"/>
-      <Unknown index="415"/>
-      <Unknown index="416"/>
-      <Unknown index="417"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
       <Unknown index="418"/>
       <Unknown index="419"/>
       <Unknown index="420"/>
@@ -2173,6 +2193,10 @@
       <Unknown index="437"/>
       <Unknown index="438"/>
       <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
