@@ -115,8 +115,7 @@ fn spring_table_must_rise() {
             Set::E("susp.front.spring.kind", "table"),
             Set::R("susp.front.spring.tableDeflection[2]", -0.2),
         ],
-        // Params::validate numbers table points from 0 while the FMI names count from 1.
-        "= -0.2: must be greater than point 0 (-0.1)",
+        "susp.front.spring.tableDeflection[2] = -0.2: must be greater than point 1 (-0.1)",
     );
 }
 
@@ -196,7 +195,7 @@ fn spring_table_forces_must_rise() {
             Set::E("susp.rear.spring.kind", "table"),
             Set::R("susp.rear.spring.tableForce[2]", -10.0),
         ],
-        "= -10: must be greater than point 0 (0) (a rising characteristic)",
+        "susp.rear.spring.tableForce[2] = -10: must be greater than point 1 (0) (a rising characteristic)",
     );
 }
 

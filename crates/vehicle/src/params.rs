@@ -579,28 +579,30 @@ impl Params {
                             "susp.{ax}.spring.tablePoints = {n}: must lie in [2, {TABLE_POINTS}]"
                         ));
                     } else {
+                        // FMI names count table points from 1 (Modelica convention).
                         for i in 0..n {
+                            let k = i + 1;
                             c.finite(
-                                &format!("susp.{ax}.spring.tableForce[{i}]"),
+                                &format!("susp.{ax}.spring.tableForce[{k}]"),
                                 s.table_force[i],
                             );
                             c.finite(
-                                &format!("susp.{ax}.spring.tableDeflection[{i}]"),
+                                &format!("susp.{ax}.spring.tableDeflection[{k}]"),
                                 s.table_deflection[i],
                             );
                             if i > 0 && s.table_deflection[i] <= s.table_deflection[i - 1] {
                                 c.0.push(format!(
-                                    "susp.{ax}.spring.tableDeflection[{i}] = {}: must be greater than point {} ({})",
+                                    "susp.{ax}.spring.tableDeflection[{k}] = {}: must be greater than point {} ({})",
                                     s.table_deflection[i],
-                                    i - 1,
+                                    k - 1,
                                     s.table_deflection[i - 1]
                                 ));
                             }
                             if i > 0 && s.table_force[i] <= s.table_force[i - 1] {
                                 c.0.push(format!(
-                                    "susp.{ax}.spring.tableForce[{i}] = {}: must be greater than point {} ({}) (a rising characteristic)",
+                                    "susp.{ax}.spring.tableForce[{k}] = {}: must be greater than point {} ({}) (a rising characteristic)",
                                     s.table_force[i],
-                                    i - 1,
+                                    k - 1,
                                     s.table_force[i - 1]
                                 ));
                             }
@@ -632,7 +634,7 @@ impl Params {
             c.positive(&format!("wheel.{ax}.unloadedRadius"), w.unloaded_radius);
             let t = &self.tyre[k];
             c.range(
-                &format!("tyre.{ax}.rolling.coefficient"),
+                &format!("tyre.{ax}.rollingResistance"),
                 t.rolling.coefficient,
                 0.0,
                 0.5,
