@@ -1,12 +1,12 @@
 //! `Chassis`: the vehicle of the `vehicle` crate as an `fmi2::model::Model`.
 //! This file maps FMI calls onto the vehicle; it holds no physics and no C types.
 
+use crate::simulation::Simulation;
 use crate::{units, variables};
 use fmi2::model::{DefaultExperiment, InstantiateContext, Log, LogLevel, Model, StepError};
 use fmi2::variable::{EnumType, Unit, Variable};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
-use crate::simulation::Simulation;
 use vehicle::SimError;
 
 /// The FMU's model: the vehicle with its built-in programs, plus what the FMU adds.
@@ -101,7 +101,6 @@ impl Model for Chassis {
         crate::preset_glue::finish(self);
         Ok(())
     }
-
 
     fn do_step(
         &mut self,
