@@ -23,7 +23,7 @@ use vehicle::presets::Preset;
 use vehicle::Params;
 
 use crate::model::Chassis;
-use crate::variables::real;
+use crate::variables::{fixed_param, real};
 use crate::vehicle_file::{self, Value};
 
 /// Roof height of the default car, m: 0.55 m CG height / 0.39 (Allen Fig 8).
@@ -135,32 +135,10 @@ macro_rules! axle_rows {
     };
 }
 
-/// A fixed parameter without unit or range (Enumeration, String, Boolean).
-fn selector(
-    vr: u32,
-    name: &'static str,
-    description: &'static str,
-    accessor: Accessor<Chassis>,
-) -> Variable<Chassis> {
-    Variable {
-        vr,
-        name,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        unit: None,
-        display_unit: None,
-        min: None,
-        max: None,
-        description,
-        accessor,
-    }
-}
-
 /// The rows this module adds to the variable table.
 pub fn rows() -> Vec<Variable<Chassis>> {
     let mut t: Vec<Variable<Chassis>> = vec![
-        selector(
+        fixed_param(
             50,
             "vehicle.preset",
             "Vehicle preset the parameters start from (overridden by vehicle.file keys and single parameters)",
@@ -174,7 +152,7 @@ pub fn rows() -> Vec<Variable<Chassis>> {
                 }),
             },
         ),
-        selector(
+        fixed_param(
             51,
             "vehicle.file",
             "Vehicle file (JSON, keys are parameter names), absolute or relative to the FMU resources, e.g. vehicles/truck.json; empty = none",
@@ -186,7 +164,7 @@ pub fn rows() -> Vec<Variable<Chassis>> {
                 }),
             },
         ),
-        selector(
+        fixed_param(
             52,
             "vehicle.estimateInertia",
             "Estimate CG height (0.39 roof height, Allen Fig 8) and body inertias (Allen eq 18) from wheelbase, track, roof height and mass",

@@ -160,13 +160,12 @@ fn out(
     )
 }
 
-fn enum_par(
+/// A fixed parameter without unit or range (Enumeration, String, Boolean).
+pub(crate) fn fixed_param(
     vr: u32,
     name: &'static str,
-    ty: &'static EnumType,
     description: &'static str,
-    get: GetI,
-    set: SetI,
+    accessor: Accessor<M>,
 ) -> Variable<M> {
     Variable {
         vr,
@@ -179,12 +178,28 @@ fn enum_par(
         min: None,
         max: None,
         description,
-        accessor: Accessor::Enumeration {
+        accessor,
+    }
+}
+
+fn enum_par(
+    vr: u32,
+    name: &'static str,
+    ty: &'static EnumType,
+    description: &'static str,
+    get: GetI,
+    set: SetI,
+) -> Variable<M> {
+    fixed_param(
+        vr,
+        name,
+        description,
+        Accessor::Enumeration {
             ty,
             get,
             set: Some(set),
         },
-    }
+    )
 }
 
 /// Reads and writes a vehicle parameter `m.sim.vehicle.params.<path>`.
@@ -413,100 +428,86 @@ fn bad_item(ty: &EnumType, v: i32) -> String {
     format!("{v} is not a {} ({})", ty.name, items.join(", "))
 }
 
+/// The variant of item value `v` of `ty`, `variants` listed in the order of `ty.items`
+/// (values 1, 2, ...; the test below checks that the Rust discriminants agree).
+fn decode<T: Copy>(ty: &EnumType, variants: &[T], v: i32) -> Result<T, String> {
+    usize::try_from(v - 1)
+        .ok()
+        .and_then(|k| variants.get(k))
+        .copied()
+        .ok_or_else(|| bad_item(ty, v))
+}
+
+const SUSPENSION_KINDS: [SuspensionKind; 2] =
+    [SuspensionKind::Independent, SuspensionKind::SolidAxle];
+const SPRING_KINDS: [SpringKind; 4] = [
+    SpringKind::Linear,
+    SpringKind::Progressive,
+    SpringKind::Table,
+    SpringKind::Air,
+];
+const TYRE_LAWS: [LawKind; 3] = [LawKind::MagicFormula, LawKind::Burckhardt, LawKind::Linear];
+const SOLVER_KINDS: [SolverKind; 2] = [SolverKind::Rk4, SolverKind::DormandPrince];
+const STEERING_KINDS: [SteeringKind; 7] = [
+    SteeringKind::External,
+    SteeringKind::Step,
+    SteeringKind::Ramp,
+    SteeringKind::JTurn,
+    SteeringKind::Fishhook,
+    SteeringKind::SineWithDwell,
+    SteeringKind::SineSweep,
+];
+const SPEED_MODES: [SpeedMode; 3] = [
+    SpeedMode::External,
+    SpeedMode::Hold,
+    SpeedMode::ReleaseAtStart,
+];
+const ROAD_KINDS: [RoadKind; 4] = [
+    RoadKind::Flat,
+    RoadKind::Sine,
+    RoadKind::Iso8608,
+    RoadKind::Bump,
+];
+const SURFACES: [Surface; 3] = [Surface::DryAsphalt, Surface::WetGravel, Surface::Ice];
+
 fn suspension_kind(v: i32) -> Result<SuspensionKind, String> {
-    match v {
-        1 => Ok(SuspensionKind::Independent),
-        2 => Ok(SuspensionKind::SolidAxle),
-        _ => Err(bad_item(&SUSPENSION_KIND, v)),
-    }
+    decode(&SUSPENSION_KIND, &SUSPENSION_KINDS, v)
 }
 
 fn spring_kind(v: i32) -> Result<SpringKind, String> {
-    match v {
-        1 => Ok(SpringKind::Linear),
-        2 => Ok(SpringKind::Progressive),
-        3 => Ok(SpringKind::Table),
-        4 => Ok(SpringKind::Air),
-        _ => Err(bad_item(&SPRING_KIND, v)),
-    }
+    decode(&SPRING_KIND, &SPRING_KINDS, v)
 }
 
 fn tyre_law(v: i32) -> Result<LawKind, String> {
-    match v {
-        1 => Ok(LawKind::MagicFormula),
-        2 => Ok(LawKind::Burckhardt),
-        3 => Ok(LawKind::Linear),
-        _ => Err(bad_item(&TYRE_LAW, v)),
-    }
+    decode(&TYRE_LAW, &TYRE_LAWS, v)
 }
 
 fn solver_kind(v: i32) -> Result<SolverKind, String> {
-    match v {
-        1 => Ok(SolverKind::Rk4),
-        2 => Ok(SolverKind::DormandPrince),
-        _ => Err(bad_item(&SOLVER_KIND, v)),
-    }
+    decode(&SOLVER_KIND, &SOLVER_KINDS, v)
 }
 
 fn steering_kind(v: i32) -> Result<SteeringKind, String> {
-    match v {
-        1 => Ok(SteeringKind::External),
-        2 => Ok(SteeringKind::Step),
-        3 => Ok(SteeringKind::Ramp),
-        4 => Ok(SteeringKind::JTurn),
-        5 => Ok(SteeringKind::Fishhook),
-        6 => Ok(SteeringKind::SineWithDwell),
-        7 => Ok(SteeringKind::SineSweep),
-        _ => Err(bad_item(&STEERING_KIND, v)),
-    }
+    decode(&STEERING_KIND, &STEERING_KINDS, v)
 }
 
 fn speed_mode(v: i32) -> Result<SpeedMode, String> {
-    match v {
-        1 => Ok(SpeedMode::External),
-        2 => Ok(SpeedMode::Hold),
-        3 => Ok(SpeedMode::ReleaseAtStart),
-        _ => Err(bad_item(&SPEED_MODE, v)),
-    }
+    decode(&SPEED_MODE, &SPEED_MODES, v)
 }
 
 fn road_kind(v: i32) -> Result<RoadKind, String> {
-    match v {
-        1 => Ok(RoadKind::Flat),
-        2 => Ok(RoadKind::Sine),
-        3 => Ok(RoadKind::Iso8608),
-        4 => Ok(RoadKind::Bump),
-        _ => Err(bad_item(&ROAD_PROFILE, v)),
-    }
+    decode(&ROAD_PROFILE, &ROAD_KINDS, v)
 }
 
-/// An Enumeration parameter of the built-in programs.
-fn program_enum(
-    vr: u32,
-    name: &'static str,
-    ty: &'static EnumType,
-    description: &'static str,
-    get: GetI,
-    set: SetI,
-) -> Variable<M> {
-    enum_par(vr, name, ty, description, get, set)
-}
-
+/// `Surface` has no discriminants of its own (crate tyre); its FMI value is its position + 1.
 fn surface_code(s: Surface) -> i32 {
-    match s {
-        Surface::DryAsphalt => 1,
-        Surface::WetGravel => 2,
-        Surface::Ice => 3,
-    }
+    SURFACES
+        .iter()
+        .position(|x| *x == s)
+        .map_or(0, |k| k as i32 + 1)
 }
 
 fn surface(v: i32) -> Result<Surface, String> {
-    match v {
-        1 => Ok(Surface::DryAsphalt),
-        2 => Ok(Surface::WetGravel),
-        3 => Ok(Surface::Ice),
-        _ => Err(bad_item(&SURFACE, v)),
-    }
+    decode(&SURFACE, &SURFACES, v)
 }
 
 /// Suspension parameters of axle `$i` named `$ax`, value references from `$b`.
@@ -787,7 +788,7 @@ fn build() -> Vec<Variable<M>> {
         p!(404, "solver.maxStep", "s", 1e-6, 0.1, "Largest Dormand-Prince step", solver.max_step),
         p!(410, "brake.holdTimeConstant", "s", 1e-4, 1.0, "Time constant with which a brake that can hold the wheel stops it", brake.hold_time_constant),
         // Built-in steering programs (crate manoeuvre).
-        program_enum(500, "manoeuvre.kind", &STEERING_KIND, "Built-in steering-wheel program (added to the steering input)", |m| m.sim.program_params.steering.kind as i32, |m, v| {
+        enum_par(500, "manoeuvre.kind", &STEERING_KIND, "Built-in steering-wheel program (added to the steering input)", |m| m.sim.program_params.steering.kind as i32, |m, v| {
             m.sim.program_params.steering.kind = steering_kind(v)?;
             Ok(())
         }),
@@ -803,7 +804,7 @@ fn build() -> Vec<Variable<M>> {
         pp!(510, "manoeuvre.sweepEndFrequency", "Hz", 1e-3, 100.0, "Sine sweep end frequency", steering.sweep_end_frequency),
         pp!(511, "manoeuvre.sweepDuration", "s", 1e-3, 1e5, "Sine sweep duration", steering.sweep_duration),
         // Speed control.
-        program_enum(600, "speed.mode", &SPEED_MODE, "Speed control through wheel torques (added to the torque inputs)", |m| m.sim.program_params.speed.mode as i32, |m, v| {
+        enum_par(600, "speed.mode", &SPEED_MODE, "Speed control through wheel torques (added to the torque inputs)", |m| m.sim.program_params.speed.mode as i32, |m, v| {
             m.sim.program_params.speed.mode = speed_mode(v)?;
             Ok(())
         }),
@@ -812,7 +813,7 @@ fn build() -> Vec<Variable<M>> {
         pp!(603, "speed.frontDriveShare", "", 0.0, 1.0, "Share of the drive force on the front axle (0 = rear-wheel drive)", speed.front_drive_share),
         pp!(604, "speed.maxAcceleration", "m/s2", 1e-3, 50.0, "Largest commanded acceleration magnitude", speed.max_acceleration),
         // Road profiles.
-        program_enum(650, "road.profile", &ROAD_PROFILE, "Built-in road profile (added to the road height inputs)", |m| m.sim.program_params.road.kind as i32, |m, v| {
+        enum_par(650, "road.profile", &ROAD_PROFILE, "Built-in road profile (added to the road height inputs)", |m| m.sim.program_params.road.kind as i32, |m, v| {
             m.sim.program_params.road.kind = road_kind(v)?;
             Ok(())
         }),
@@ -932,4 +933,37 @@ fn build() -> Vec<Variable<M>> {
 pub fn variables() -> &'static [Variable<M>] {
     static TABLE: OnceLock<Vec<Variable<M>>> = OnceLock::new();
     TABLE.get_or_init(build)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The getters write `variant as i32`: the discriminants must be the FMI item values.
+    #[test]
+    fn enum_discriminants_are_the_item_values() {
+        fn check<T: Copy + PartialEq + std::fmt::Debug>(
+            ty: &EnumType,
+            variants: &[T],
+            code: impl Fn(T) -> i32,
+        ) {
+            assert_eq!(ty.items.len(), variants.len(), "{}", ty.name);
+            for (k, (v, (value, _, _))) in variants.iter().zip(ty.items).enumerate() {
+                assert_eq!(code(*v), *value, "{} item {k}", ty.name);
+                assert_eq!(decode(ty, variants, *value), Ok(*v));
+            }
+            assert!(
+                decode(ty, variants, 0).is_err()
+                    && decode(ty, variants, variants.len() as i32 + 1).is_err()
+            );
+        }
+        check(&SUSPENSION_KIND, &SUSPENSION_KINDS, |v| v as i32);
+        check(&SPRING_KIND, &SPRING_KINDS, |v| v as i32);
+        check(&TYRE_LAW, &TYRE_LAWS, |v| v as i32);
+        check(&SOLVER_KIND, &SOLVER_KINDS, |v| v as i32);
+        check(&STEERING_KIND, &STEERING_KINDS, |v| v as i32);
+        check(&SPEED_MODE, &SPEED_MODES, |v| v as i32);
+        check(&ROAD_PROFILE, &ROAD_KINDS, |v| v as i32);
+        check(&SURFACE, &SURFACES, surface_code);
+    }
 }
