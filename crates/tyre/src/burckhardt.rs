@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::trail::brush_trail_fraction;
-use crate::{ForceLaw, Surface, TyreForces, TyreInput};
+use crate::{norm, ForceLaw, Surface, TyreForces, TyreInput};
 
 /// Burckhardt coefficients of one surface (truck eq 2.10).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -132,7 +132,7 @@ impl ForceLaw for Burckhardt {
         let fz = if i.fz > 0.0 { i.fz } else { 0.0 };
         let scale = if i.mu_scale > 0.0 { i.mu_scale } else { 0.0 };
         let (sx, sy) = paper_slips(i.kappa, i.alpha);
-        let s = sx.hypot(sy);
+        let s = norm(sx, sy);
         let k = c.mu_per_slip(s) * scale * fz;
         let fx = sx * k;
         let fy = sy * k;

@@ -122,7 +122,7 @@ impl TyreForces {
     pub fn eta(&self, fz: f64) -> f64 {
         let available = self.mu_peak * fz;
         if available > 0.0 {
-            self.fx.hypot(self.fy) / available
+            norm(self.fx, self.fy) / available
         } else {
             0.0
         }
@@ -191,4 +191,11 @@ impl TyreParams {
     pub fn slip_rates(&self, k: f64, a: f64, vx: f64, vy: f64, omega_re: f64) -> (f64, f64) {
         self.relaxation.rates(k, a, vx, vy, omega_re)
     }
+}
+
+/// Euclidean length of `(x, y)`. `f64::hypot` guards against overflow and underflow at
+/// several times the cost; tyre slips and forces are far from either limit.
+#[inline]
+pub(crate) fn norm(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
 }

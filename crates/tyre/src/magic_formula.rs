@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::trail::brush_trail_fraction;
-use crate::{ForceLaw, TyreForces, TyreInput};
+use crate::{norm, ForceLaw, TyreForces, TyreInput};
 
 /// The four factors and two shifts of one Magic Formula curve at one load (Hassan eq 8).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -198,7 +198,13 @@ impl MagicFormula {
             ((self.PDX1 + self.PDX2 * dfz) * (1.0 - self.PDX3 * g2)).max(0.0) * self.LMUX * scale;
         let mu_y =
             ((self.PDY1 + self.PDY2 * dfz) * (1.0 - self.PDY3 * g2)).max(0.0) * self.LMUY * scale;
-        let kx = (self.PKX1 + self.PKX2 * dfz) * (self.PKX3 * dfz).exp();
+        // exp(0) = 1 exactly: skip the call for the usual PKX3 = 0 (hot path, bit-identical).
+        let growth = if self.PKX3 == 0.0 {
+            1.0
+        } else {
+            (self.PKX3 * dfz).exp()
+        };
+        let kx = (self.PKX1 + self.PKX2 * dfz) * growth;
         // K_y = PKY1 F_z0 sin(2 atan(F_z / (PKY2 F_z0))) and sin(2 atan q) = 2 q / (1 + q^2),
         // so K_y / F_z = 2 PKY1 / (PKY2 (1 + q^2)) stays finite at F_z = 0.
         let pky2 = if self.PKY2.abs() > 1e-9 {
@@ -278,7 +284,7 @@ impl ForceLaw for MagicFormula {
         // Normalised slips u = K x / D = B C x.
         let ux = cx.b * cx.c * (i.kappa + cx.sh);
         let uy = cy.b * cy.c * (i.alpha + cy.sh);
-        let rho = ux.hypot(uy);
+        let rho = norm(ux, uy);
         let mut fx = cx.d * ux * curve_per_rho(rho, cx.c, cx.e) + cx.sv;
         let mut fy = cy.d * uy * curve_per_rho(rho, cy.c, cy.e) + cy.sv;
 
@@ -291,7 +297,7 @@ impl ForceLaw for MagicFormula {
         };
         let mu_peak = ellipse_radius(l.mu_x, l.mu_y, dx, dy);
         let limit = mu_peak * l.fz;
-        let f = fx.hypot(fy);
+        let f = norm(fx, fy);
         if f > limit && f > 0.0 {
             fx *= limit / f;
             fy *= limit / f;
@@ -311,13 +317,13 @@ impl ForceLaw for MagicFormula {
 /// Radius of the ellipse with semi-axes `a` (x) and `b` (y) along direction `(dx, dy)`;
 /// `max(a, b)` when the direction is undefined.
 fn ellipse_radius(a: f64, b: f64, dx: f64, dy: f64) -> f64 {
-    let n = dx.hypot(dy);
+    let n = norm(dx, dy);
     let defined = n > 0.0 && a > 0.0 && b > 0.0;
     if !defined {
         return a.max(b);
     }
-    let (cx, cy) = (dx / n, dy / n);
-    1.0 / ((cx / a).powi(2) + (cy / b).powi(2)).sqrt()
+    let (ex, ey) = (dx / a, dy / b);
+    n / (ex * ex + ey * ey).sqrt()
 }
 
 #[cfg(test)]
