@@ -114,10 +114,18 @@ pub struct Instance<M: Model> {
     pub logger: Logger,
     /// (value reference, row in `M::variables()`), sorted by value reference.
     lookup: Vec<(u32, usize)>,
+    /// (value reference, row) that position k of the last getter call resolved to: an
+    /// importer reads the same value references every step, so a hit skips the search.
+    /// Row `NO_ROW` marks an empty slot.
+    get_memo: [(u32, u32); GET_MEMO],
     /// Backing store of the pointers the last fmi2GetString returned.
     strings: Vec<CString>,
     pub core: Core<M>,
 }
+
+/// Positions of a getter call that remember their row (longer calls search the rest).
+const GET_MEMO: usize = 64;
+const NO_ROW: u32 = u32::MAX;
 
 /// Whether `v` may be set in `state` (FMI 2.0 CS, section 4.2.4 state machine).
 pub fn settable<M>(v: &Variable<M>, state: State) -> bool {
@@ -178,6 +186,7 @@ impl<M: Model> Instance<M> {
             ctx,
             guid,
             lookup,
+            get_memo: [(0, NO_ROW); GET_MEMO],
             strings: Vec::new(),
         }
     }
@@ -212,10 +221,30 @@ impl<M: Model> Instance<M> {
         Err(self.fail(func, fmi2Error, &message))
     }
 
-    fn variable(&self, vr: u32) -> Result<&'static Variable<M>, String> {
-        let row = match self.lookup.binary_search_by_key(&vr, |(v, _)| *v) {
+    fn row(&self, vr: u32) -> Option<usize> {
+        match self.lookup.binary_search_by_key(&vr, |(v, _)| *v) {
             Ok(k) => self.lookup.get(k).map(|(_, row)| *row),
             Err(_) => None,
+        }
+    }
+
+    fn variable(&self, vr: u32) -> Result<&'static Variable<M>, String> {
+        self.row(vr)
+            .and_then(|r| M::variables().get(r))
+            .ok_or_else(|| format!("unknown value reference {vr}"))
+    }
+
+    /// [`Self::variable`] for position `k` of a getter call, through `get_memo`.
+    fn variable_at(&mut self, k: usize, vr: u32) -> Result<&'static Variable<M>, String> {
+        let row = match self.get_memo.get(k) {
+            Some(&(v, row)) if v == vr && row != NO_ROW => Some(row as usize),
+            _ => {
+                let row = self.row(vr);
+                if let (Some(slot), Some(r)) = (self.get_memo.get_mut(k), row) {
+                    *slot = (vr, u32::try_from(r).unwrap_or(NO_ROW));
+                }
+                row
+            }
         };
         row.and_then(|r| M::variables().get(r))
             .ok_or_else(|| format!("unknown value reference {vr}"))
@@ -384,8 +413,8 @@ impl<M: Model> Instance<M> {
         type_name: &str,
         read: impl Fn(&Accessor<M>, &M) -> Option<T>,
     ) -> fmi2Status {
-        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let v = match self.variable(*vr) {
+        for (k, (vr, slot)) in vrs.iter().zip(out.iter_mut()).enumerate() {
+            let v = match self.variable_at(k, *vr) {
                 Ok(v) => v,
                 Err(m) => return self.fail(func, fmi2Error, &m),
             };

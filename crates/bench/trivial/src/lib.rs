@@ -147,8 +147,68 @@ pub fn model_description_xml() -> String {
 
 #[cfg(test)]
 mod tests {
+    use super::Trivial;
+    use fmi2::api;
+    use fmi2::log::MemorySink;
+    use fmi2::types::fmi2Status::*;
+    use fmi2::types::{fmi2False, fmi2Type};
+
     #[test]
     fn table_is_consistent() {
-        assert!(fmi2::check_table::<super::Trivial>().is_empty());
+        assert!(fmi2::check_table::<Trivial>().is_empty());
+    }
+
+    /// The getter remembers which row each position of the last call resolved to: changing
+    /// the value references at those positions, or an unknown one, must not be served from
+    /// that memory.
+    #[test]
+    fn getter_follows_changing_value_references() {
+        let log = MemorySink::default();
+        let guid = fmi2::guid::<Trivial>();
+        let c = api::instantiate_with_sink::<Trivial>(
+            Some("memo"),
+            fmi2Type::fmi2CoSimulation,
+            Some(&guid),
+            None,
+            Box::new(log.clone()),
+            false,
+        );
+        assert!(!c.is_null());
+        // SAFETY: a live instance; arrays of the lengths passed.
+        unsafe {
+            assert_eq!(
+                api::fmi2SetupExperiment::<Trivial>(c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+                fmi2OK
+            );
+            assert_eq!(api::fmi2EnterInitializationMode::<Trivial>(c), fmi2OK);
+            assert_eq!(api::fmi2SetReal::<Trivial>(c, &1, 1, &7.0), fmi2OK);
+            assert_eq!(api::fmi2ExitInitializationMode::<Trivial>(c), fmi2OK);
+            assert_eq!(api::fmi2DoStep::<Trivial>(c, 0.0, 0.5, fmi2False), fmi2OK);
+            let mut out = [0.0; 3];
+            assert_eq!(
+                api::fmi2GetReal::<Trivial>(c, [0, 1, 2].as_ptr(), 3, out.as_mut_ptr()),
+                fmi2OK
+            );
+            assert_eq!(out, [0.5, 7.0, 7.0]);
+            assert_eq!(
+                api::fmi2GetReal::<Trivial>(c, [2, 0, 1].as_ptr(), 3, out.as_mut_ptr()),
+                fmi2OK
+            );
+            assert_eq!(out, [7.0, 0.5, 7.0]);
+            assert_eq!(
+                api::fmi2GetReal::<Trivial>(c, [2, 0, 1].as_ptr(), 3, out.as_mut_ptr()),
+                fmi2OK
+            );
+            assert_eq!(out, [7.0, 0.5, 7.0]);
+            assert_eq!(
+                api::fmi2GetReal::<Trivial>(c, [2, 99, 1].as_ptr(), 3, out.as_mut_ptr()),
+                fmi2Error
+            );
+            api::fmi2FreeInstance::<Trivial>(c);
+        }
+        assert!(log
+            .records()
+            .iter()
+            .any(|r| r.message.contains("unknown value reference 99")));
     }
 }
