@@ -11,6 +11,7 @@
 //!                                                              5 s runs/s: reset vs instantiate
 //!   native-bench steps      --fmu PATH --steps N               N steps of 1 ms (for profilers)
 //!   native-bench floor      --fmu PATH [--steps N]             DoStep+GetReal(1) on a trivial FMU
+//!   (any command: --extract-dir DIR unpacks the FMU there and keeps it, for profilers)
 //!   native-bench scenario                                      the fishhook set-up, for the Python benches
 
 use std::collections::HashMap;
@@ -193,6 +194,9 @@ struct Fmu {
     resource_uri: CString,
     guid: CString,
     dir: PathBuf,
+    /// Remove `dir` when done (a temporary folder; kept when the caller named it, so
+    /// profilers can resolve the library's symbols afterwards).
+    remove_dir: bool,
 }
 
 fn unzip(fmu: &Path, dir: &Path) -> Result<(), String> {
@@ -214,15 +218,24 @@ unsafe fn sym<T: Copy>(lib: *mut c_void, name: &str) -> Result<T, String> {
 }
 
 impl Fmu {
-    fn load(fmu: &Path) -> Result<Fmu, String> {
+    fn load(fmu: &Path, keep: Option<&Path>) -> Result<Fmu, String> {
         let stem = fmu
             .file_stem()
             .and_then(|s| s.to_str())
             .unwrap_or("fmu")
             .to_owned();
-        let dir = std::env::temp_dir().join(format!("native-bench-{}-{stem}", std::process::id()));
+        let dir = match keep {
+            Some(d) => d.to_path_buf(),
+            None => {
+                std::env::temp_dir().join(format!("native-bench-{}-{stem}", std::process::id()))
+            }
+        };
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+        // Absolute, for the resource URI and the library path.
+        let dir = dir
+            .canonicalize()
+            .map_err(|e| format!("{}: {e}", dir.display()))?;
         unzip(fmu, &dir)?;
         let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
             .map_err(|e| format!("modelDescription.xml: {e}"))?;
@@ -266,6 +279,7 @@ impl Fmu {
             resource_uri,
             guid,
             dir,
+            remove_dir: keep.is_none(),
         })
     }
 
@@ -316,7 +330,9 @@ impl Fmu {
 
 impl Drop for Fmu {
     fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.dir);
+        if self.remove_dir {
+            let _ = std::fs::remove_dir_all(&self.dir);
+        }
     }
 }
 
@@ -446,6 +462,7 @@ struct Args {
     workers: usize,
     steps: u64,
     mode: String,
+    extract_dir: Option<PathBuf>,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -461,6 +478,7 @@ fn parse_args() -> Result<Args, String> {
         workers: 1,
         steps: 10_000,
         mode: "reset".into(),
+        extract_dir: None,
     };
     while let Some(k) = it.next() {
         let v = it.next().ok_or_else(|| format!("{k} needs a value"))?;
@@ -472,6 +490,7 @@ fn parse_args() -> Result<Args, String> {
             "--workers" => a.workers = v.parse().map_err(|e| bad(&e))?,
             "--steps" => a.steps = v.parse().map_err(|e| bad(&e))?,
             "--mode" => a.mode = v,
+            "--extract-dir" => a.extract_dir = Some(v.into()),
             _ => return Err(format!("unknown option {k}")),
         }
     }
@@ -485,7 +504,7 @@ fn median(v: &mut [f64]) -> f64 {
 
 /// The 10 s fishhook at 1 ms and 10 ms communication steps, plus memory figures.
 fn cmd_run(a: &Args) -> Result<(), String> {
-    let fmu = Fmu::load(&a.fmu)?;
+    let fmu = Fmu::load(&a.fmu, a.extract_dir.as_deref())?;
     let sc = fishhook(&fmu)?;
     let cb = callbacks();
     let stop = 10.0;
@@ -600,7 +619,7 @@ fn throughput_worker(fmu: &Fmu, mode: &str, seconds: f64) -> Result<(u64, f64), 
 
 fn cmd_throughput(a: &Args) -> Result<(), String> {
     if a.workers <= 1 {
-        let fmu = Fmu::load(&a.fmu)?;
+        let fmu = Fmu::load(&a.fmu, a.extract_dir.as_deref())?;
         let (runs, dt) = throughput_worker(&fmu, &a.mode, a.seconds)?;
         println!("[throughput mode={} workers=1]", a.mode);
         println!("runs={runs}");
@@ -645,7 +664,7 @@ fn cmd_throughput(a: &Args) -> Result<(), String> {
 
 /// A fixed number of 1 ms fishhook steps (for perf/callgrind; no timing printed).
 fn cmd_steps(a: &Args) -> Result<(), String> {
-    let fmu = Fmu::load(&a.fmu)?;
+    let fmu = Fmu::load(&a.fmu, a.extract_dir.as_deref())?;
     let sc = fishhook(&fmu)?;
     let cb = callbacks();
     let h = 0.001;
@@ -661,7 +680,7 @@ fn cmd_steps(a: &Args) -> Result<(), String> {
 
 /// The C-API floor: DoStep + GetReal of one output on a trivial FMU.
 fn cmd_floor(a: &Args) -> Result<(), String> {
-    let fmu = Fmu::load(&a.fmu)?;
+    let fmu = Fmu::load(&a.fmu, a.extract_dir.as_deref())?;
     let cb = callbacks();
     let h = 0.001;
     let y = [fmu.vr("y")?];
