@@ -508,11 +508,14 @@ fn cmd_run(a: &Args) -> Result<(), String> {
     let sc = fishhook(&fmu)?;
     let cb = callbacks();
     let stop = 10.0;
-    for h in [0.001, 0.01] {
-        let mut us_per_ms = Vec::new();
-        let mut reached = 0.0;
-        let mut checksum = 0.0;
-        for _ in 0..a.repeats.max(1) {
+    let steps = [0.001, 0.01];
+    // Repeats alternate between the step sizes, so a burst of load from elsewhere on a
+    // shared machine hits both alike.
+    let mut us_per_ms = [Vec::new(), Vec::new()];
+    let mut reached = [0.0; 2];
+    let mut checksum = [0.0; 2];
+    for _ in 0..a.repeats.max(1) {
+        for (k, &h) in steps.iter().enumerate() {
             let c = fmu.instantiate(&cb)?;
             initialise(&fmu, c, &sc, stop)?;
             let t0 = Instant::now();
@@ -523,21 +526,24 @@ fn cmd_run(a: &Args) -> Result<(), String> {
                 (fmu.api.terminate)(c);
                 (fmu.api.free_instance)(c);
             }
-            reached = t;
-            checksum = sum;
-            us_per_ms.push(dt * 1e6 / (t * 1e3));
+            reached[k] = t;
+            checksum[k] = sum;
+            us_per_ms[k].push(dt * 1e6 / (t * 1e3));
         }
-        let best = us_per_ms.iter().cloned().fold(f64::INFINITY, f64::min);
-        let med = median(&mut us_per_ms);
+    }
+    for (k, &h) in steps.iter().enumerate() {
+        let times = &mut us_per_ms[k];
+        let best = times.iter().cloned().fold(f64::INFINITY, f64::min);
+        let med = median(times);
         println!("[fishhook h={h}]");
         println!("communication_step_s={h}");
-        println!("simulated_s={reached}");
+        println!("simulated_s={}", reached[k]);
         println!("outputs_per_step={}", sc.out_vr.len());
         println!("repeats={}", a.repeats.max(1));
         println!("us_per_sim_ms_best={best:.4}");
         println!("us_per_sim_ms_median={med:.4}");
         println!("real_time_factor_median={:.1}", 1000.0 / med);
-        println!("checksum={checksum:.6e}");
+        println!("checksum={:.6e}", checksum[k]);
     }
     // Memory: heap growth per initialised instance (glibc mallinfo2), serialised state.
     let n = 8;
