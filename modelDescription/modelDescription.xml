@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{eea738bc-53bd-ae25-43e0-0ba6fbbdc382}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{2ccaea56-38f9-5599-76db-247371a07395}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Chassis" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -284,7 +284,7 @@
     </ScalarVariable>
     <!-- 26 -->
     <ScalarVariable name="solver.step" valueReference="401" description="Internal step of RK4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-6" max="0.01" start="0.001"/>
+      <Real unit="s" min="1e-6" max="0.01" start="0.002"/>
     </ScalarVariable>
     <!-- 27 -->
     <ScalarVariable name="solver.rtol" valueReference="402" description="Relative tolerance of Dormand-Prince" causality="parameter" variability="fixed" initial="exact">

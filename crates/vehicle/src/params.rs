@@ -403,7 +403,11 @@ pub enum SolverKind {
 pub struct SolverParams {
     /// Integrator [`solver.kind`]. Default Rk4.
     pub kind: SolverKind,
-    /// Internal step of RK4, s [`solver.step`]. Default 0.001.
+    /// Internal step of RK4, s [`solver.step`]. Default 0.002: halving it to 1 ms changes
+    /// the peaks of a fishhook, a J-turn and a sine with dwell by less than 0.01 % (the
+    /// convergence criterion is 0.1 %), and the stiffest mode (|lambda| about 430 1/s) keeps
+    /// RK4 stable up to about 6 ms. It is also the grid of the built-in manoeuvres and the
+    /// monitors.
     pub step: f64,
     /// Relative tolerance of Dormand-Prince, - [`solver.rtol`]. Default 1e-6.
     pub rtol: f64,
@@ -417,7 +421,7 @@ impl Default for SolverParams {
     fn default() -> Self {
         Self {
             kind: SolverKind::Rk4,
-            step: 0.001,
+            step: 0.002,
             rtol: 1e-6,
             atol: 1e-8,
             max_step: 0.005,

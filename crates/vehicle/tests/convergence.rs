@@ -64,7 +64,7 @@ fn halving_the_rk4_step_changes_little_and_dopri_agrees() {
     p.solver.rtol = 1e-7;
     p.solver.atol = 1e-9;
     let dopri = manoeuvre(p, 0.01, false);
-    println!("RK4 1 ms:   {coarse:?}\nRK4 0.5 ms: {fine:?}\nDOPRI5:     {dopri:?}");
+    println!("RK4 default step: {coarse:?}\nRK4 0.5 ms: {fine:?}\nDOPRI5:     {dopri:?}");
     let (e_h, e_d) = (worst(&coarse, &fine), worst(&dopri, &fine));
     println!("largest relative change: step halving {e_h:e}, DOPRI5 vs RK4 {e_d:e}");
     assert!(e_h < 1e-3);
@@ -74,7 +74,8 @@ fn halving_the_rk4_step_changes_little_and_dopri_agrees() {
 #[test]
 fn communication_step_does_not_change_the_result() {
     let p = Params::default();
-    let runs: Vec<Key> = [0.001, 0.01, 0.1]
+    // Communication steps that are multiples of the internal step (2 ms by default).
+    let runs: Vec<Key> = [2.0 * p.solver.step, 0.01, 0.1]
         .iter()
         .map(|&c| manoeuvre(p.clone(), c, true))
         .collect();
@@ -82,13 +83,22 @@ fn communication_step_does_not_change_the_result() {
         println!("{r:?}");
     }
     let (e1, e2) = (worst(&runs[0], &runs[1]), worst(&runs[2], &runs[1]));
-    println!("largest relative difference 1 vs 10 ms: {e1:e}, 100 vs 10 ms: {e2:e}");
+    println!("largest relative difference 4 vs 10 ms: {e1:e}, 100 vs 10 ms: {e2:e}");
     // RK4 substeps land on the same times whatever the communication step, so the results
     // agree to rounding; the maxima are sampled at communication points, so they are
     // compared at the coarsest sampling's resolution only through the final values.
     for k in 0..3 {
         assert!((runs[0].0[k] - runs[1].0[k]).abs() <= 1e-9 * runs[1].0[k].abs().max(1.0));
         assert!((runs[2].0[k] - runs[1].0[k]).abs() <= 1e-9 * runs[1].0[k].abs().max(1.0));
+    }
+    // A communication step shorter than the internal step (1 ms against 2 ms: a 1 kHz
+    // co-simulation) clips the substeps, so it agrees to the integration error only; the
+    // step-halving test above bounds that error by 1e-3, here it is far smaller.
+    let off_grid = manoeuvre(p.clone(), 0.001, true);
+    for k in 0..3 {
+        let rel = (off_grid.0[k] - runs[1].0[k]).abs() / runs[1].0[k].abs().max(1.0);
+        println!("1 ms vs 10 ms, final value {k}: {rel:e}");
+        assert!(rel <= 1e-5);
     }
     let mut p = Params::default();
     p.solver.kind = SolverKind::DormandPrince;
