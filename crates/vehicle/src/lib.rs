@@ -105,6 +105,8 @@ enum Reject {
 /// The vehicle: parameters, inputs, outputs, state and solver.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Vehicle {
+    /// Parameters. The static equilibrium and the derived quantities are computed from them
+    /// by `initialise`: after changing them, call `initialise` again.
     pub params: Params,
     pub inputs: Inputs,
     pub out: Outputs,
@@ -115,13 +117,15 @@ pub struct Vehicle {
     solver: Solver,
     #[serde(skip)]
     eval: model::Eval,
-    /// `f(state)` from the last output refresh, with the inputs and parameters it was
-    /// computed with (None once the state has changed): the first stage of the next
-    /// `advance_to` when they are unchanged, and a refresh that can be skipped.
+    /// `f(state)` from the last output refresh, with the inputs it was computed with (None
+    /// once the state has changed or the vehicle was initialised): the first stage of the
+    /// next `advance_to` when the inputs are unchanged, and a refresh that can be skipped.
+    /// The parameters are not part of the key: they only change before `initialise`, which
+    /// clears it (comparing them cost 5 % of a step).
     #[serde(skip)]
     dx: Vec<f64>,
     #[serde(skip)]
-    dx_for: Option<(Inputs, Params)>,
+    dx_for: Option<Inputs>,
 }
 
 impl Vehicle {
@@ -206,9 +210,7 @@ impl Vehicle {
             Ok(())
         };
         let cached = match &self.dx_for {
-            Some((i, p)) if *i == self.inputs && *p == self.params && self.dx.len() == N_STATES => {
-                Some(&self.dx[..])
-            }
+            Some(i) if *i == self.inputs && self.dx.len() == N_STATES => Some(&self.dx[..]),
             _ => None,
         };
         let mut sys = model::Rhs {
@@ -276,7 +278,7 @@ impl Vehicle {
     /// Recomputes the outputs from the current state and inputs.
     /// Cheap when nothing changed since the last refresh (same state, inputs, parameters).
     pub fn refresh_outputs(&mut self) {
-        if matches!(&self.dx_for, Some((i, p)) if *i == self.inputs && *p == self.params) {
+        if matches!(&self.dx_for, Some(i) if *i == self.inputs) {
             return;
         }
         if self.dx.len() != N_STATES {
@@ -290,7 +292,7 @@ impl Vehicle {
             &mut self.dx,
             &mut self.eval,
         );
-        self.dx_for = Some((self.inputs.clone(), self.params.clone()));
+        self.dx_for = Some(self.inputs.clone());
         let x = &self.state;
         let e = &self.eval;
         let o = &mut self.out;
