@@ -1,4 +1,4 @@
-"""Importers that must run Chassis.fmu (/work/shared/FMI.md): fmpy's SSP simulation and fmpy's
+"""Importers that must run Chassis.fmu (FMI 2.0 conformance checklist): fmpy's SSP simulation and fmpy's
 container FMU, each with two Chassis instances connected.
 
 The system in both: component "leader" runs the built-in J-turn; its output
