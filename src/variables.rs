@@ -832,6 +832,7 @@ fn build() -> Vec<Variable<M>> {
         // Vehicle outputs.
         o!(20000, "body.ax", "m/s2", "Longitudinal acceleration in body axes", ax),
         o!(20001, "body.ay", "m/s2", "Lateral acceleration dv/dt + u r (truck eq 2.15)", ay),
+        o!(20017, "body.az", "m/s2", "Vertical acceleration dw/dt + p v - q u in body axes, positive up", az),
         o!(20002, "body.sideslip", "rad", "Body slip angle atan2(v, u), positive moving left of the heading", beta),
         o!(20003, "body.u", "m/s", "Forward velocity of the sprung-mass CG in body axes", u),
         o!(20004, "body.v", "m/s", "Lateral velocity in body axes", v),

@@ -1,9 +1,7 @@
 """Ride analyses over the FMU: body heave transmissibility from sine-road runs, and the ISO
 2631-1 frequency-weighted RMS vertical acceleration (W_k) on an ISO 8608 road with its
-comfort band.
-
-The body's vertical acceleration in body axes is a_z = dw/dt - q u + p v (w, u, v body
-velocities, p, q roll and pitch rates), from outputs sampled at 1 ms."""
+comfort band. The body's vertical acceleration is the FMU output `body.az`
+(dw/dt + p v - q u in body axes)."""
 from dataclasses import asdict, dataclass
 import math
 
@@ -20,7 +18,7 @@ WK = dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35
 COMFORT = [(0.315, "not uncomfortable"), (0.63, "a little uncomfortable"), (0.9, "fairly uncomfortable"),
            (1.6, "uncomfortable"), (2.5, "very uncomfortable"), (math.inf, "extremely uncomfortable")]
 
-BODY = ["body.w", "body.u", "body.v", "body.rollRate", "body.pitchRate", "body.heave"]
+BODY = ["body.az", "body.heave"]
 
 
 def wk(f):
@@ -47,13 +45,6 @@ def weighted_rms(a, dt):
 
 def comfort(aw):
     return next(label for limit, label in COMFORT if aw < limit)
-
-
-def body_az(res, dt):
-    """Vertical acceleration of the sprung-mass CG in body axes, m/s^2."""
-    w = np.asarray(res["body.w"])
-    return np.gradient(w, dt) - np.asarray(res["body.pitchRate"]) * np.asarray(res["body.u"]) \
-        + np.asarray(res["body.rollRate"]) * np.asarray(res["body.v"])
 
 
 @dataclass
@@ -94,7 +85,7 @@ def transmissibility(fmu, base, speed=20.0, amplitude=0.005, freqs=None, progres
               "road.sine.amplitudeLeft": amplitude, "road.sine.amplitudeRight": amplitude, "road.sine.frequency": float(f)}
         res = fmu.run(sv, stop, BODY, dt)
         t = np.asarray(res["time"])
-        az = body_az(res, dt)
+        az = np.asarray(res["body.az"])
         sel = t >= settle
         # Least-squares amplitude of the response at the excitation frequency.
         m = np.column_stack([np.sin(2 * np.pi * f * t[sel]), np.cos(2 * np.pi * f * t[sel]), np.ones(sel.sum())])
@@ -111,7 +102,7 @@ def iso_road_comfort(fmu, base, speed=80 / 3.6, road_class="C", duration=20.0, s
           "road.iso.class": "ABCDEFGH".index(road_class.upper()) + 1, "road.iso.seed": seed}
     res = fmu.run(sv, duration, BODY, dt)
     t = np.asarray(res["time"])
-    az = body_az(res, dt)[t > 2.0]
+    az = np.asarray(res["body.az"])[t > 2.0]
     aw = weighted_rms(az, dt)
     return aw, comfort(aw)
 

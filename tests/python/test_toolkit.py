@@ -106,3 +106,21 @@ def test_info_lists_presets_and_variables_with_units():
     assert r.returncode == 0
     assert "smallSuv" in r.stdout and "truck" in r.stdout
     assert "vehicle.mass" in r.stdout and "kg" in r.stdout
+
+
+def test_ride_transmissibility_and_weighted_rms(fmu):
+    from chassis_toolkit.ride import iso_road_comfort, transmissibility
+
+    base = {"vehicle.preset": fmu.item("vehicle.preset", "passengerCar")}
+    f, tr = transmissibility(fmu, base, freqs=[0.3, 1.2, 10.0])
+    # The body follows slow road waves, resonates near its heave frequency (1.42 Hz for
+    # the default car) and is isolated well above it.
+    assert tr[0] == pytest.approx(1.0, abs=0.1)
+    assert tr[1] > 1.2
+    assert tr[2] < 0.2
+    aw, label = iso_road_comfort(fmu, base, speed=80 / 3.6, road_class="C", duration=10.0)
+    aw_a, _ = iso_road_comfort(fmu, base, speed=80 / 3.6, road_class="A", duration=10.0)
+    # ISO 8608: each class has 4 times the PSD of the one before, so 2 times the RMS;
+    # classes A and C differ by a factor 4 in road RMS and the model is linear enough.
+    assert aw / aw_a == pytest.approx(4.0, rel=0.15)
+    assert label in ("a little uncomfortable", "fairly uncomfortable", "uncomfortable")

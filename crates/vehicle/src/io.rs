@@ -60,6 +60,9 @@ pub struct Outputs {
     pub ax: f64,
     /// Lateral acceleration `dv/dt + u r` (truck eq 2.15) in body axes, m/s^2 [`body.ay`].
     pub ay: f64,
+    /// Vertical acceleration of the sprung-mass CG in body axes, `dw/dt + p v - q u`, m/s^2,
+    /// positive up (ride comfort, ISO 2631) [`body.az`].
+    pub az: f64,
     /// Body slip angle `atan2(v, u)`, rad, positive when moving to the left of the heading [`body.beta`].
     pub beta: f64,
     /// Forward velocity `u` of the sprung-mass CG in body axes, m/s [`body.u`].

@@ -306,6 +306,7 @@ impl Vehicle {
         // Truck eq 2.15 (and its longitudinal counterpart), body axes.
         o.ax = e.udot - o.v * o.yaw_rate;
         o.ay = e.vdot + o.u * o.yaw_rate;
+        o.az = e.wdot + o.roll_rate * o.v - o.pitch_rate * o.u;
         // Body slip angle, undefined at standstill (reported 0 there).
         o.beta = if o.u.hypot(o.v) > 1e-3 {
             o.v.atan2(o.u)

@@ -115,6 +115,7 @@ pub struct Eval {
     /// Body-axis accelerations du/dt, dv/dt, dw/dt.
     pub udot: f64,
     pub vdot: f64,
+    pub wdot: f64,
 }
 
 pub(crate) fn corner_axle(i: usize) -> usize {
@@ -564,6 +565,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     dx[R] = rdot;
     e.udot = udot;
     e.vdot = vdot;
+    e.wdot = wdot;
 
     // Kinematics: Euler-angle rates and global velocity.
     let tt = st / ct;
