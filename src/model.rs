@@ -33,7 +33,7 @@ impl Model for Chassis {
     const VERSION: &'static str = env!("CARGO_PKG_VERSION");
     const AUTHOR: &'static str = "Chassis.fmu developers";
 
-    fn variables() -> &'static [Variable<Self>] {
+    fn variables() -> Vec<Variable<Self>> {
         variables::variables()
     }
 

@@ -31,7 +31,6 @@
 use crate::model::Chassis;
 use fmi2::variable::{Accessor, Causality, EnumType, Initial, Variability, Variable};
 use manoeuvre::{RoadKind, SpeedMode, SteeringKind};
-use std::sync::OnceLock;
 use tyre::{LawKind, Surface};
 use vehicle::{SolverKind, SpringKind, SuspensionKind};
 
@@ -930,10 +929,9 @@ fn build() -> Vec<Variable<M>> {
     t
 }
 
-/// The table, built once; it is immutable afterwards.
-pub fn variables() -> &'static [Variable<M>] {
-    static TABLE: OnceLock<Vec<Variable<M>>> = OnceLock::new();
-    TABLE.get_or_init(build)
+/// The table (each FMU instance builds its own copy; see `fmi2::model::Model::variables`).
+pub fn variables() -> Vec<Variable<M>> {
+    build()
 }
 
 #[cfg(test)]

@@ -375,8 +375,10 @@ mod exported {
         }
     }
 
+    /// The variable table, built once for the test process.
     fn table() -> &'static [Variable<Chassis>] {
-        Chassis::variables()
+        static TABLE: std::sync::OnceLock<Vec<Variable<Chassis>>> = std::sync::OnceLock::new();
+        TABLE.get_or_init(Chassis::variables)
     }
 
     fn real_vrs(filter: impl Fn(&Variable<Chassis>) -> bool) -> Vec<u32> {

@@ -18,8 +18,14 @@ pub fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources")
 }
 
+/// The variable table, built once for the test process.
+pub fn table() -> &'static [Variable<Chassis>] {
+    static TABLE: std::sync::OnceLock<Vec<Variable<Chassis>>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(Chassis::variables)
+}
+
 pub fn row(name: &str) -> &'static Variable<Chassis> {
-    Chassis::variables()
+    table()
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))
@@ -27,7 +33,7 @@ pub fn row(name: &str) -> &'static Variable<Chassis> {
 
 /// Every parameter an importer can set.
 pub fn parameters() -> impl Iterator<Item = &'static Variable<Chassis>> {
-    Chassis::variables()
+    table()
         .iter()
         .filter(|v| v.causality == Causality::Parameter && v.accessor.has_setter())
 }

@@ -6,9 +6,7 @@
 #[path = "params_common.rs"]
 mod common;
 
-use chassis::Chassis;
 use common::*;
-use fmi2::model::Model;
 use fmi2::types::fmi2Status::*;
 use fmi2::variable::{Accessor, Causality, Initial, Variability};
 use vehicle::presets::Preset;
@@ -58,7 +56,7 @@ fn every_preset_value_lies_in_the_table_range() {
 
 #[test]
 fn calculated_parameters_are_fixed_calculated_and_readable_after_initialisation() {
-    let calculated: Vec<_> = Chassis::variables()
+    let calculated: Vec<_> = table()
         .iter()
         .filter(|v| v.causality == Causality::CalculatedParameter)
         .collect();

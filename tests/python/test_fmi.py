@@ -1,5 +1,6 @@
 """FMI 2.0 Co-Simulation conformance through fmpy: validation, simulate_fmu in its
 common uses, FMU state restore, repeated instantiation and several instances at once."""
+import os
 import threading
 
 import numpy as np
@@ -230,3 +231,43 @@ def test_rollover_past_the_roll_limit_is_discarded_at_the_last_good_time(unzippe
         s.doStep(last, h)
     s.terminate()
     s.freeInstance()
+
+
+def _process_resources():
+    rss = int(open("/proc/self/statm").read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+    with open("/proc/self/maps") as f:
+        maps = sum(1 for _ in f)
+    return len(os.listdir("/proc/self/fd")), maps, rss
+
+
+def test_thousand_load_instantiate_simulate_free_cycles_leave_no_growth(unzipped):
+    """FMI checklist: 1,000 load/instantiate/simulate/free cycles in one process, with no
+    growth in memory, file descriptors or mappings. fmpy loads and unloads the library
+    in every cycle; nothing the FMU builds may outlive an unload."""
+    d, guid, vr = unzipped
+
+    def cycle(i):
+        s = FMU2Slave(guid=guid, unzipDirectory=d, modelIdentifier="Chassis", instanceName=f"c{i}")
+        s.instantiate()
+        s.setReal([vr["vehicle.initialSpeed"]], [20.0])
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        for k in range(5):
+            s.doStep(k * 0.01, 0.01)
+        s.terminate()
+        s.freeInstance()  # fmpy also unloads the library here
+
+    for i in range(50):
+        cycle(i)
+    fds0, maps0, rss0 = _process_resources()
+    for i in range(1000):
+        cycle(i)
+    fds1, maps1, rss1 = _process_resources()
+    assert fds1 == fds0
+    # Python's allocator may map another arena or two; a library copy left mapped per load
+    # would add 4 mappings per cycle (4,000 here).
+    assert maps1 - maps0 <= 2, (maps0, maps1)
+    # fmpy's own bookkeeping costs about 0.9 KB per load (measured with a trivial FMU);
+    # a table rebuilt and lost per load would cost about 110 KB (110 MB here).
+    assert rss1 - rss0 < 3e6, f"resident memory grew by {(rss1 - rss0) / 1e6:.1f} MB"

@@ -466,7 +466,7 @@ pub fn check_table<M: Model>() -> Vec<String> {
     let mut vrs = HashSet::new();
     let mut names = HashSet::new();
     let mut independents = 0;
-    for v in vars {
+    for v in &vars {
         let n = v.name;
         if !vrs.insert(v.vr) {
             p.push(format!("{n}: duplicate value reference {}", v.vr));
@@ -664,7 +664,7 @@ pub fn reference_markdown<M: Model>() -> String {
         "| Name | Causality | Variability | Type | Unit | Min | Max | Start | Description |\n",
     );
     out.push_str("|---|---|---|---|---|---|---|---|---|\n");
-    for v in M::variables() {
+    for v in &M::variables() {
         let bound = |b: Option<f64>| b.map(real_text).unwrap_or_default();
         let ty = match &v.accessor {
             Accessor::Enumeration { ty, .. } => ty.name,

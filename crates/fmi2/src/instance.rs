@@ -7,6 +7,7 @@ use crate::types::fmi2Status::{self, *};
 use crate::variable::{Accessor, Causality, Initial, Variability, Variable};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
+use std::sync::Arc;
 
 /// The FMI 2.0 Co-Simulation states (plus Fatal: poisoned, only FreeInstance).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -108,11 +109,17 @@ impl SetValue<'_> {
     }
 }
 
+/// An instance's variable table (shared so a row can be held while the model changes).
+type Table<M> = Arc<[Variable<M>]>;
+
 pub struct Instance<M: Model> {
     pub ctx: InstantiateContext,
     pub guid: String,
     pub logger: Logger,
-    /// (value reference, row in `M::variables()`), sorted by value reference.
+    /// This instance's copy of `M::variables()`; an `Arc` so a getter or setter can hold a
+    /// row while it changes the model.
+    table: Table<M>,
+    /// (value reference, row in `table`), sorted by value reference.
     lookup: Vec<(u32, usize)>,
     /// (value reference, row) that position k of the last getter call resolved to: an
     /// importer reads the same value references every step, so a hit skips the search.
@@ -170,11 +177,9 @@ impl<M: Model> Instance<M> {
         sink: Box<dyn LogSink>,
         logging_on: bool,
     ) -> Self {
-        let mut lookup: Vec<(u32, usize)> = M::variables()
-            .iter()
-            .enumerate()
-            .map(|(k, v)| (v.vr, k))
-            .collect();
+        let table: Table<M> = M::variables().into();
+        let mut lookup: Vec<(u32, usize)> =
+            table.iter().enumerate().map(|(k, v)| (v.vr, k)).collect();
         lookup.sort_unstable();
         Instance {
             logger: Logger {
@@ -185,6 +190,7 @@ impl<M: Model> Instance<M> {
             core,
             ctx,
             guid,
+            table,
             lookup,
             get_memo: [(0, NO_ROW); GET_MEMO],
             strings: Vec::new(),
@@ -228,14 +234,14 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    fn variable(&self, vr: u32) -> Result<&'static Variable<M>, String> {
+    fn variable(&self, vr: u32) -> Result<(Table<M>, usize), String> {
         self.row(vr)
-            .and_then(|r| M::variables().get(r))
+            .map(|r| (Arc::clone(&self.table), r))
             .ok_or_else(|| format!("unknown value reference {vr}"))
     }
 
     /// [`Self::variable`] for position `k` of a getter call, through `get_memo`.
-    fn variable_at(&mut self, k: usize, vr: u32) -> Result<&'static Variable<M>, String> {
+    fn variable_at(&mut self, k: usize, vr: u32) -> Result<usize, String> {
         let row = match self.get_memo.get(k) {
             Some(&(v, row)) if v == vr && row != NO_ROW => Some(row as usize),
             _ => {
@@ -246,7 +252,7 @@ impl<M: Model> Instance<M> {
                 row
             }
         };
-        row.and_then(|r| M::variables().get(r))
+        row.filter(|r| *r < self.table.len())
             .ok_or_else(|| format!("unknown value reference {vr}"))
     }
 
@@ -413,9 +419,10 @@ impl<M: Model> Instance<M> {
         type_name: &str,
         read: impl Fn(&Accessor<M>, &M) -> Option<T>,
     ) -> fmi2Status {
+        let table = Arc::clone(&self.table);
         for (k, (vr, slot)) in vrs.iter().zip(out.iter_mut()).enumerate() {
             let v = match self.variable_at(k, *vr) {
-                Ok(v) => v,
+                Ok(r) => &table[r],
                 Err(m) => return self.fail(func, fmi2Error, &m),
             };
             match read(&v.accessor, &self.core.model) {
@@ -482,7 +489,8 @@ impl<M: Model> Instance<M> {
     // ---- set ----
 
     fn set_one(&mut self, vr: u32, value: SetValue) -> Result<(), String> {
-        let v = self.variable(vr)?;
+        let (table, row) = self.variable(vr)?;
+        let v = &table[row];
         let wrong_type = || {
             format!(
                 "{} (vr {vr}) is a {} variable, not {}",

@@ -67,7 +67,10 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     const AUTHOR: &'static str;
 
     /// The variable table (value references unique; exactly one `Independent` variable "time").
-    fn variables() -> &'static [Variable<Self>];
+    /// Built by value: each instance keeps its own copy, freed with it, so nothing built at
+    /// run time outlives an unloaded library (an importer that loads and unloads the FMU
+    /// repeatedly would otherwise lose the table each time; statics are never freed).
+    fn variables() -> Vec<Variable<Self>>;
     /// Units used by the table.
     fn units() -> &'static [Unit];
     /// Enumeration types used by the table.

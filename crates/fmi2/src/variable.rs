@@ -55,6 +55,7 @@ pub type StrSetter<M> = fn(&mut M, &str) -> Result<(), String>;
 /// `set: None` means the variable cannot be written (outputs, calculated parameters, ...).
 /// A setter returns `Err(message)` to reject a value the table's min/max cannot express
 /// (the glue turns it into fmi2Error with the message logged).
+#[derive(Clone)]
 pub enum Accessor<M> {
     Real {
         get: fn(&M) -> f64,
@@ -81,6 +82,7 @@ pub enum Accessor<M> {
 }
 
 /// One row of the variable table.
+#[derive(Clone)]
 pub struct Variable<M> {
     /// Fixed value reference, grouped by subsystem, never renumbered.
     pub vr: u32,

@@ -458,9 +458,8 @@ impl Model for Bad {
     const DESCRIPTION: &'static str = "";
     const VERSION: &'static str = "0";
     const AUTHOR: &'static str = "";
-    fn variables() -> &'static [Variable<Self>] {
-        // Leaked once per call: a test-only model, called a handful of times.
-        Box::leak(bad_table().into_boxed_slice())
+    fn variables() -> Vec<Variable<Self>> {
+        bad_table()
     }
     fn units() -> &'static [Unit] {
         &BAD_UNITS

@@ -44,9 +44,11 @@ fn parse_args() -> Result<Options, String> {
             "--lib" => opts.lib = args.next().ok_or("--lib needs a path")?.into(),
             "--out" => opts.out = args.next().ok_or("--out needs a path")?.into(),
             "--no-write-sources" => opts.write_sources = false,
-            other => return Err(format!(
+            other => {
+                return Err(format!(
                 "unknown argument '{other}' (allowed: --lib PATH, --out PATH, --no-write-sources)"
-            )),
+            ))
+            }
         }
     }
     Ok(opts)

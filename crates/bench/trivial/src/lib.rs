@@ -11,7 +11,6 @@ use Trivial as Chassis;
 use fmi2::model::{DefaultExperiment, InstantiateContext, Log, Model, StepError};
 use fmi2::variable::{Accessor, Causality, EnumType, Initial, Unit, Variability, Variable};
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
 
 /// The model: time, one input, one output.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -77,8 +76,6 @@ fn build() -> Vec<Variable<Trivial>> {
     ]
 }
 
-static TABLE: OnceLock<Vec<Variable<Trivial>>> = OnceLock::new();
-
 impl Model for Trivial {
     const MODEL_NAME: &'static str = "Trivial";
     const MODEL_IDENTIFIER: &'static str = "Trivial";
@@ -86,8 +83,8 @@ impl Model for Trivial {
     const VERSION: &'static str = env!("CARGO_PKG_VERSION");
     const AUTHOR: &'static str = "Chassis.fmu project";
 
-    fn variables() -> &'static [Variable<Self>] {
-        TABLE.get_or_init(build)
+    fn variables() -> Vec<Variable<Self>> {
+        build()
     }
 
     fn units() -> &'static [Unit] {

@@ -368,8 +368,8 @@ impl Model for Toy {
     const VERSION: &'static str = "1.0";
     const AUTHOR: &'static str = "fmi2 tests";
 
-    fn variables() -> &'static [Variable<Self>] {
-        &VARIABLES
+    fn variables() -> Vec<Variable<Self>> {
+        VARIABLES.to_vec()
     }
     fn units() -> &'static [Unit] {
         &UNITS
