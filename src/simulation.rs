@@ -131,12 +131,14 @@ impl Simulation {
         let h = self.vehicle.params.solver.step;
         // Grid points closer than this to t_end count as t_end (importers accumulate t += h).
         let eps = 1e-9 * h;
+        // The importer may have changed the external inputs since the last call. After this,
+        // the inputs are set once per step, at its end (evaluating the programs again at the
+        // same time and state would give the same commands).
+        self.apply_commands(self.vehicle.time());
         loop {
             let t = self.vehicle.time();
             if t >= t_end - eps {
-                // Outputs at the communication point show the inputs in force there (the
-                // importer may have changed the external inputs since the last step).
-                self.apply_commands(t);
+                // Outputs at the communication point show the inputs in force there.
                 self.vehicle.refresh_outputs();
                 return Ok(());
             }
@@ -147,7 +149,6 @@ impl Simulation {
                 (t_end, false)
             };
             let fb = self.feedback();
-            self.apply_commands(t);
             if let Err(e) = self.vehicle.integrate_to(t_next) {
                 self.vehicle.refresh_outputs();
                 return Err(e);
