@@ -45,13 +45,9 @@ def cmd_simulate(a):
 
 
 def cmd_handling(a):
-    from .handling import frequency_response, steady_state, step_response
-    from .simulate import vehicle_values
+    from .handling import analyse
     fmu = ChassisFMU(a.fmu)
-    base = {**vehicle_values(fmu, a.vehicle), "vehicle.initialSpeed": units.speed(a.speed), **_fmu_params(fmu, a)}
-    ss = steady_state(fmu, base)
-    st = step_response(fmu, base)
-    f, mag, ph = frequency_response(fmu, base)
+    ss, st, (f, mag, ph) = analyse(fmu, a.vehicle, units.speed(a.speed), _fmu_params(fmu, a))
     out = _out(a)
     png = plot_bode(f, mag, ph, out / f"handling_{Path(a.vehicle).stem}.png", title=f"yaw rate / steering-wheel angle, {ss.speed_kmh:.0f} km/h")
     (out / f"handling_{Path(a.vehicle).stem}.json").write_text(json.dumps({"steady_state": ss.__dict__, "step": st.__dict__}, indent=2))

@@ -7,7 +7,7 @@ K > 0. Roll gradient = d(roll)/d(a_y). The gradients come from a slow ramp (3 de
 steering wheel, quasi steady state as in ISO 4138): at NHTSA's 13.5 deg/s the yaw
 acceleration I_z dr/dt still loads the front axle and biases K. The steering-wheel angle
 for 0.3 g is taken from the 13.5 deg/s ramp, which is how NHTSA defines it."""
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 import math
 
 import numpy as np
@@ -134,11 +134,9 @@ def frequency_response(fmu, base, amplitude=math.radians(10.0), f0=0.1, f1=3.0, 
 
 
 def analyse(fmu=None, vehicle="passengerCar", speed=80 / 3.6, params=None):
+    """The `handling` command: (SteadyState, StepResponse, (f, |H|, phase))."""
     from .simulate import vehicle_values
     fmu = fmu if isinstance(fmu, ChassisFMU) else ChassisFMU(fmu)
     base = {**vehicle_values(fmu, vehicle), "vehicle.initialSpeed": speed, **(params or {})}
     return steady_state(fmu, base), step_response(fmu, base), frequency_response(fmu, base)
 
-
-def as_dict(x):
-    return asdict(x)
