@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{2a8c872f-8ff9-c01c-135a-8be205b1737e}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{4ccf49f5-8741-ac10-b59c-7a227de0dbb8}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Chassis" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -125,6 +125,7 @@
       <Enumeration>
         <Item name="rk4" value="1" description="fixed-step Runge-Kutta 4"/>
         <Item name="dormandPrince" value="2" description="adaptive Dormand-Prince 5(4)"/>
+        <Item name="rk2" value="3" description="fixed-step Ralston Runge-Kutta 2 (the default)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SteeringProgram" description="Built-in steering-wheel program">
@@ -280,11 +281,11 @@
     </ScalarVariable>
     <!-- 25 -->
     <ScalarVariable name="solver.kind" valueReference="400" description="Integrator" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SolverKind" start="1"/>
+      <Enumeration declaredType="SolverKind" start="3"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="solver.step" valueReference="401" description="Internal step of RK4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-6" max="0.01" start="0.002"/>
+    <ScalarVariable name="solver.step" valueReference="401" description="Internal step of the fixed-step integrators (rk2, rk4) and grid of the built-in manoeuvres" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-6" max="0.01" start="0.001"/>
     </ScalarVariable>
     <!-- 27 -->
     <ScalarVariable name="solver.rtol" valueReference="402" description="Relative tolerance of Dormand-Prince" causality="parameter" variability="fixed" initial="exact">

@@ -402,6 +402,7 @@ pub static SOLVER_KIND: EnumType = EnumType {
     items: &[
         (1, "rk4", "fixed-step Runge-Kutta 4"),
         (2, "dormandPrince", "adaptive Dormand-Prince 5(4)"),
+        (3, "rk2", "fixed-step Ralston Runge-Kutta 2 (the default)"),
     ],
 };
 
@@ -446,7 +447,7 @@ const SPRING_KINDS: [SpringKind; 4] = [
     SpringKind::Air,
 ];
 const TYRE_LAWS: [LawKind; 3] = [LawKind::MagicFormula, LawKind::Burckhardt, LawKind::Linear];
-const SOLVER_KINDS: [SolverKind; 2] = [SolverKind::Rk4, SolverKind::DormandPrince];
+const SOLVER_KINDS: [SolverKind; 3] = [SolverKind::Rk4, SolverKind::DormandPrince, SolverKind::Rk2];
 const STEERING_KINDS: [SteeringKind; 7] = [
     SteeringKind::External,
     SteeringKind::Step,
@@ -781,7 +782,7 @@ fn build() -> Vec<Variable<M>> {
         p!(307, "aero.cpForward", "m", -20.0, 20.0, "Centre of pressure ahead of the total CG", aero.cp_forward),
         // Solver and brake.
         e!(400, "solver.kind", &SOLVER_KIND, solver_kind, "Integrator", solver.kind),
-        p!(401, "solver.step", "s", 1e-6, 0.01, "Internal step of RK4", solver.step),
+        p!(401, "solver.step", "s", 1e-6, 0.01, "Internal step of the fixed-step integrators (rk2, rk4) and grid of the built-in manoeuvres", solver.step),
         p!(402, "solver.rtol", "", 1e-12, 0.1, "Relative tolerance of Dormand-Prince", solver.rtol),
         p!(403, "solver.atol", "", 1e-15, 0.1, "Absolute tolerance of Dormand-Prince", solver.atol),
         p!(404, "solver.maxStep", "s", 1e-6, 0.1, "Largest Dormand-Prince step", solver.max_step),

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 pub use io::{Inputs, Outputs};
 pub use model::{idx, Derived, N_STATES};
 pub use params::*;
-use solver::{DormandPrince, Integrator, Rk4, SolverError};
+use solver::{DormandPrince, FixedMethod, FixedStep, Integrator, SolverError};
 
 /// Why `advance_to` stopped. The vehicle keeps the last good state and time.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -65,14 +65,15 @@ impl std::error::Error for SimError {}
 /// The selected integrator with its state.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub enum Solver {
-    Rk4(Rk4),
+    Fixed(FixedStep),
     DormandPrince(DormandPrince),
 }
 
 impl Solver {
     fn from_params(p: &SolverParams) -> Self {
         match p.kind {
-            SolverKind::Rk4 => Solver::Rk4(Rk4::new(p.step)),
+            SolverKind::Rk2 => Solver::Fixed(FixedStep::new(FixedMethod::Rk2, p.step)),
+            SolverKind::Rk4 => Solver::Fixed(FixedStep::new(FixedMethod::Rk4, p.step)),
             SolverKind::DormandPrince => {
                 Solver::DormandPrince(DormandPrince::new(p.rtol, p.atol, p.max_step))
             }
@@ -91,7 +92,7 @@ impl Integrator for Solver {
         first_rate: Option<&[f64]>,
     ) -> Result<(), SolverError<E>> {
         match self {
-            Solver::Rk4(s) => s.integrate_from(sys, t, x, t_end, check, first_rate),
+            Solver::Fixed(s) => s.integrate_from(sys, t, x, t_end, check, first_rate),
             Solver::DormandPrince(s) => s.integrate_from(sys, t, x, t_end, check, first_rate),
         }
     }

@@ -392,22 +392,27 @@ impl Default for BrakeParams {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 pub enum SolverKind {
     /// Classical fixed-step Runge-Kutta 4.
-    #[default]
     Rk4 = 1,
     /// Adaptive Dormand-Prince 5(4).
     DormandPrince = 2,
+    /// Ralston's fixed-step second-order Runge-Kutta.
+    #[default]
+    Rk2 = 3,
 }
 
 /// Integrator settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
-    /// Integrator [`solver.kind`]. Default Rk4.
+    /// Integrator [`solver.kind`]. Default Rk2 (Ralston's second-order Runge-Kutta).
     pub kind: SolverKind,
-    /// Internal step of RK4, s [`solver.step`]. Default 0.002: halving it to 1 ms changes
-    /// the peaks of a fishhook, a J-turn and a sine with dwell by less than 0.01 % (the
-    /// convergence criterion is 0.1 %), and the stiffest mode (|lambda| about 430 1/s) keeps
-    /// RK4 stable up to about 6 ms. It is also the grid of the built-in manoeuvres and the
-    /// monitors.
+    /// Internal step of the fixed-step integrators, s [`solver.step`]. Default 0.001 with
+    /// Rk2: two evaluations per millisecond whatever the communication step (1 ms, a 1 kHz
+    /// co-simulation, included), key outputs of severe manoeuvres within 1.3e-5 of a
+    /// 0.25 ms RK4 reference for every preset (the convergence criterion is 1e-3), and
+    /// h |lambda| at most 0.5 at speed and 1.5 for the truck at standstill against the
+    /// method's limit of 2 (`crates/vehicle/tests/convergence.rs`). Rk4 at 2 ms costs the
+    /// same at 10 ms communication steps, is about ten times more accurate and twice as
+    /// dear at 1 ms ones. It is also the grid of the built-in manoeuvres and the monitors.
     pub step: f64,
     /// Relative tolerance of Dormand-Prince, - [`solver.rtol`]. Default 1e-6.
     pub rtol: f64,
@@ -420,8 +425,8 @@ pub struct SolverParams {
 impl Default for SolverParams {
     fn default() -> Self {
         Self {
-            kind: SolverKind::Rk4,
-            step: 0.002,
+            kind: SolverKind::Rk2,
+            step: 0.001,
             rtol: 1e-6,
             atol: 1e-8,
             max_step: 0.005,

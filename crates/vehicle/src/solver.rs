@@ -1,6 +1,7 @@
-//! ODE integrators behind one small trait: fixed-step classical Runge-Kutta 4 and adaptive
-//! Dormand-Prince 5(4). Both work on slices, keep their scratch buffers (sized once, not
-//! serialised) and never allocate after the first call with a given dimension.
+//! ODE integrators behind one small trait: fixed-step Ralston Runge-Kutta 2 and classical
+//! Runge-Kutta 4, and adaptive Dormand-Prince 5(4). All work on slices, keep their scratch
+//! buffers (sized once, not serialised) and never allocate after the first call with a given
+//! dimension.
 
 use serde::{Deserialize, Serialize};
 
@@ -60,26 +61,93 @@ fn ensure(buf: &mut Vec<f64>, len: usize) {
     }
 }
 
-/// Classical fixed-step RK4. Substep `i` of a call starting at `t0` ends at `t0 + (i+1) h`
-/// (computed, never accumulated); the last substep is clipped to `t_end`.
+/// One substep of a fixed-step method: `(sys, ta, h, x, k, tmp)` finds `k[..n]` holding
+/// `f(ta, x)` and replaces `x` by the state at `ta + h`.
+type Substep<S> = fn(&mut S, f64, f64, &mut [f64], &mut [f64], &mut [f64]);
+
+/// The fixed-step explicit Runge-Kutta methods.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FixedMethod {
+    /// Ralston's second-order method (two stages: `k2 = f(t + 2h/3, x + 2h/3 k1)`,
+    /// `x += h (k1 + 3 k2) / 4`; of the two-stage second-order methods the one with the
+    /// smallest truncation-error bound, Ralston 1962).
+    Rk2,
+    /// Classical fourth-order Runge-Kutta (four stages).
+    Rk4,
+}
+
+/// A fixed-step Runge-Kutta integrator. Substep `i` of a call starting at `t0` ends at
+/// `t0 + (i+1) h` (computed, never accumulated); the last substep is clipped to `t_end`.
+/// The first stage of a call is `first_rate` when given (the previous output refresh).
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Rk4 {
+pub struct FixedStep {
+    pub method: FixedMethod,
     /// Internal step, s.
     pub step: f64,
     #[serde(skip)]
     scratch: Vec<f64>,
 }
 
-impl Rk4 {
-    pub fn new(step: f64) -> Self {
+impl FixedStep {
+    pub fn new(method: FixedMethod, step: f64) -> Self {
         Self {
+            method,
             step,
             scratch: Vec::new(),
         }
     }
+
+    fn rk2<S: OdeSystem>(
+        sys: &mut S,
+        ta: f64,
+        h: f64,
+        x: &mut [f64],
+        k: &mut [f64],
+        tmp: &mut [f64],
+    ) {
+        let n = x.len();
+        let (k1, k2) = k.split_at_mut(n);
+        let c2 = 2.0 / 3.0;
+        for j in 0..n {
+            tmp[j] = x[j] + c2 * h * k1[j];
+        }
+        sys.rhs(ta + c2 * h, tmp, k2);
+        for j in 0..n {
+            x[j] += h * (0.25 * k1[j] + 0.75 * k2[j]);
+        }
+    }
+
+    fn rk4<S: OdeSystem>(
+        sys: &mut S,
+        ta: f64,
+        h: f64,
+        x: &mut [f64],
+        k: &mut [f64],
+        tmp: &mut [f64],
+    ) {
+        let n = x.len();
+        let (k1, rest) = k.split_at_mut(n);
+        let (k2, rest) = rest.split_at_mut(n);
+        let (k3, k4) = rest.split_at_mut(n);
+        for j in 0..n {
+            tmp[j] = x[j] + 0.5 * h * k1[j];
+        }
+        sys.rhs(ta + 0.5 * h, tmp, k2);
+        for j in 0..n {
+            tmp[j] = x[j] + 0.5 * h * k2[j];
+        }
+        sys.rhs(ta + 0.5 * h, tmp, k3);
+        for j in 0..n {
+            tmp[j] = x[j] + h * k3[j];
+        }
+        sys.rhs(ta + h, tmp, k4);
+        for j in 0..n {
+            x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+    }
 }
 
-impl Integrator for Rk4 {
+impl Integrator for FixedStep {
     fn integrate_from<S: OdeSystem, E, C: FnMut(f64, &[f64]) -> Result<(), E>>(
         &mut self,
         sys: &mut S,
@@ -89,18 +157,19 @@ impl Integrator for Rk4 {
         mut check: C,
         first_rate: Option<&[f64]>,
     ) -> Result<(), SolverError<E>> {
+        let (stages, substep): (usize, Substep<S>) = match self.method {
+            FixedMethod::Rk2 => (2, Self::rk2),
+            FixedMethod::Rk4 => (4, Self::rk4),
+        };
         let n = x.len();
-        ensure(&mut self.scratch, 6 * n);
+        ensure(&mut self.scratch, (stages + 2) * n);
         let t0 = *t;
         let span = t_end - t0;
         if !(span > 0.0) {
             return Ok(());
         }
         let steps = ((span / self.step) - 1e-9).ceil().max(1.0) as u64;
-        let (k1, rest) = self.scratch.split_at_mut(n);
-        let (k2, rest) = rest.split_at_mut(n);
-        let (k3, rest) = rest.split_at_mut(n);
-        let (k4, rest) = rest.split_at_mut(n);
+        let (k, rest) = self.scratch.split_at_mut(stages * n);
         let (tmp, backup) = rest.split_at_mut(n);
         for i in 0..steps {
             let ta = t0 + i as f64 * self.step;
@@ -109,27 +178,12 @@ impl Integrator for Rk4 {
             } else {
                 t0 + (i + 1) as f64 * self.step
             };
-            let h = tb - ta;
             backup.copy_from_slice(x);
             match first_rate {
-                Some(f) if i == 0 && f.len() == n => k1.copy_from_slice(f),
-                _ => sys.rhs(ta, x, k1),
+                Some(f) if i == 0 && f.len() == n => k[..n].copy_from_slice(f),
+                _ => sys.rhs(ta, x, &mut k[..n]),
             }
-            for j in 0..n {
-                tmp[j] = x[j] + 0.5 * h * k1[j];
-            }
-            sys.rhs(ta + 0.5 * h, tmp, k2);
-            for j in 0..n {
-                tmp[j] = x[j] + 0.5 * h * k2[j];
-            }
-            sys.rhs(ta + 0.5 * h, tmp, k3);
-            for j in 0..n {
-                tmp[j] = x[j] + h * k3[j];
-            }
-            sys.rhs(tb, tmp, k4);
-            for j in 0..n {
-                x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-            }
+            substep(sys, ta, tb - ta, x, k, tmp);
             if let Err(error) = check(tb, x) {
                 x.copy_from_slice(backup);
                 *t = ta;

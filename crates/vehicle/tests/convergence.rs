@@ -1,33 +1,51 @@
-//! Convergence: halving the RK4 step, switching to Dormand-Prince and changing the
-//! communication step all leave a severe 10 s manoeuvre's key outputs unchanged within the
-//! stated tolerances.
+//! Convergence and stability of the default integrator (Ralston RK2, 1 ms): against a fine
+//! RK4 reference every preset's key outputs of two severe manoeuvres stay inside the 0.1 %
+//! band; Dormand-Prince agrees; the communication step does not change the result; and the
+//! default step lies inside the method's stability region for every eigenvalue of every
+//! preset's Jacobian.
 mod common;
 
-use vehicle::{Params, SolverKind, Vehicle};
+use nalgebra::{Complex, DMatrix};
+use vehicle::presets::Preset;
+use vehicle::{Params, SolverKind, Vehicle, N_STATES};
 
-/// Key results: final X, Y, heading, and the largest |a_y|, |roll| and |yaw rate| seen.
+/// The convergence criterion: largest relative change of a key output.
+const BAND: f64 = 1e-3;
+
+/// Key results: final X, Y, heading, and the largest |a_y|, |roll|, |yaw rate| and front
+/// |LTR| seen.
 #[derive(Debug)]
-struct Key([f64; 6]);
+struct Key([f64; 7]);
 
-/// Severe sine steer (90 deg at the steering wheel, 0.5 Hz) at 25 m/s on the default Magic
-/// Formula car, with braking from 6 s (or a step steer at 1 s when `step_steer`).
-fn manoeuvre(p: Params, comm: f64, step_steer: bool) -> Key {
+/// The manoeuvres: a sine steer (0.5 Hz) or a step steer at 1 s, then braking from 6 s, at
+/// 25 m/s. `amplitude` is the road-wheel angle (rad) of the steering-wheel input.
+#[derive(Clone, Copy)]
+enum Steer {
+    Sine,
+    Step,
+}
+
+fn manoeuvre(p: Params, comm: f64, steer: Steer, amplitude: f64) -> Key {
     let mut p = p;
     p.initial_speed = 25.0;
+    let sw = amplitude * p.steer.ratio;
     let mut v: Vehicle = common::init(p);
-    let mut k = [0.0f64; 6];
+    let mut k = [0.0f64; 7];
     common::run(&mut v, 10.0, comm, |v| {
         let t = v.time();
-        v.inputs.steering_wheel_angle = if step_steer {
-            if t >= 1.0 - 1e-9 {
-                1.2
-            } else {
-                0.0
+        v.inputs.steering_wheel_angle = match steer {
+            Steer::Step => {
+                if t >= 1.0 - 1e-9 {
+                    sw
+                } else {
+                    0.0
+                }
             }
-        } else {
             // Sampled on a 10 ms grid so every communication step sees the same input.
-            let ts = (t * 100.0 + 1e-6).floor() / 100.0;
-            1.57 * (std::f64::consts::PI * ts).sin()
+            Steer::Sine => {
+                let ts = (t * 100.0 + 1e-6).floor() / 100.0;
+                sw * (std::f64::consts::PI * ts).sin()
+            }
         };
         v.inputs.brake_torque = if t >= 6.0 - 1e-9 {
             [600.0, 600.0, 300.0, 300.0]
@@ -37,6 +55,7 @@ fn manoeuvre(p: Params, comm: f64, step_steer: bool) -> Key {
         k[3] = k[3].max(v.out.ay.abs());
         k[4] = k[4].max(v.out.roll.abs());
         k[5] = k[5].max(v.out.yaw_rate.abs());
+        k[6] = k[6].max(v.out.ltr[0].abs());
     })
     .expect("manoeuvre");
     k[0] = v.out.x;
@@ -52,59 +71,89 @@ fn worst(a: &Key, b: &Key) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Road-wheel amplitudes (rad) that drive each preset hard (above 0.5 g or at the
+/// front-axle lift-off limit) without rolling it over, which would end the run.
+fn amplitudes(preset: Preset) -> [(Steer, f64); 2] {
+    match preset {
+        Preset::PassengerCar => [(Steer::Sine, 0.098), (Steer::Step, 0.075)],
+        _ => [(Steer::Sine, 0.03), (Steer::Step, 0.03)],
+    }
+}
+
 #[test]
-fn halving_the_rk4_step_changes_little_and_dopri_agrees() {
-    let base = Params::default();
-    let coarse = manoeuvre(base.clone(), 0.01, false);
-    let mut p = base.clone();
-    p.solver.step = 0.0005;
-    let fine = manoeuvre(p, 0.01, false);
-    let mut p = base;
-    p.solver.kind = SolverKind::DormandPrince;
-    p.solver.rtol = 1e-7;
-    p.solver.atol = 1e-9;
-    let dopri = manoeuvre(p, 0.01, false);
-    println!("RK4 default step: {coarse:?}\nRK4 0.5 ms: {fine:?}\nDOPRI5:     {dopri:?}");
-    let (e_h, e_d) = (worst(&coarse, &fine), worst(&dopri, &fine));
-    println!("largest relative change: step halving {e_h:e}, DOPRI5 vs RK4 {e_d:e}");
-    assert!(e_h < 1e-3);
-    assert!(e_d < 5e-3);
+fn default_solver_is_inside_the_band_for_every_preset_and_dopri_agrees() {
+    for preset in Preset::ALL {
+        let base = preset.params();
+        assert_eq!(base.solver.kind, SolverKind::Rk2);
+        assert_eq!(base.solver.step, 0.001);
+        for (steer, amplitude) in amplitudes(preset) {
+            let default = manoeuvre(base.clone(), 0.01, steer, amplitude);
+            let mut p = base.clone();
+            p.solver.kind = SolverKind::Rk4;
+            p.solver.step = 0.00025;
+            let reference = manoeuvre(p, 0.01, steer, amplitude);
+            let mut p = base.clone();
+            p.solver.step = 0.0005;
+            let halved = manoeuvre(p, 0.01, steer, amplitude);
+            let mut p = base.clone();
+            p.solver.kind = SolverKind::DormandPrince;
+            p.solver.rtol = 1e-7;
+            p.solver.atol = 1e-9;
+            let dopri = manoeuvre(p, 0.01, steer, amplitude);
+            let (e, e_h, e_d) = (
+                worst(&default, &reference),
+                worst(&halved, &reference),
+                worst(&dopri, &reference),
+            );
+            println!(
+                "{} {}: default {e:.1e}, 0.5 ms {e_h:.1e}, DOPRI5 {e_d:.1e} from RK4 0.25 ms {reference:?}",
+                preset.name(),
+                match steer {
+                    Steer::Sine => "sine",
+                    Steer::Step => "step",
+                },
+            );
+            // A real manoeuvre: lateral acceleration above 3 m/s^2.
+            assert!(reference.0[3] > 3.0, "{reference:?}");
+            assert!(e < BAND, "default RK2 1 ms off by {e:e}");
+            // Second order: halving the step cuts the error by about 4.
+            assert!(e_h < 0.5 * e || e < 1e-9, "{e_h:e} vs {e:e}");
+            assert!(e_d < 5.0 * BAND, "DOPRI5 off by {e_d:e}");
+        }
+    }
 }
 
 #[test]
 fn communication_step_does_not_change_the_result() {
     let p = Params::default();
-    // Communication steps that are multiples of the internal step (2 ms by default).
-    let runs: Vec<Key> = [2.0 * p.solver.step, 0.01, 0.1]
+    let (steer, a) = amplitudes(Preset::PassengerCar)[1];
+    // Communication steps that are multiples of the internal step (1 ms by default): the
+    // substeps land on the same times, so the results agree to rounding (the maxima are
+    // sampled at communication points, so only the final values are compared).
+    let runs: Vec<Key> = [p.solver.step, 0.01, 0.1]
         .iter()
-        .map(|&c| manoeuvre(p.clone(), c, true))
+        .map(|&c| manoeuvre(p.clone(), c, steer, a))
         .collect();
     for r in &runs {
         println!("{r:?}");
     }
-    let (e1, e2) = (worst(&runs[0], &runs[1]), worst(&runs[2], &runs[1]));
-    println!("largest relative difference 4 vs 10 ms: {e1:e}, 100 vs 10 ms: {e2:e}");
-    // RK4 substeps land on the same times whatever the communication step, so the results
-    // agree to rounding; the maxima are sampled at communication points, so they are
-    // compared at the coarsest sampling's resolution only through the final values.
     for k in 0..3 {
         assert!((runs[0].0[k] - runs[1].0[k]).abs() <= 1e-9 * runs[1].0[k].abs().max(1.0));
         assert!((runs[2].0[k] - runs[1].0[k]).abs() <= 1e-9 * runs[1].0[k].abs().max(1.0));
     }
-    // A communication step shorter than the internal step (1 ms against 2 ms: a 1 kHz
-    // co-simulation) clips the substeps, so it agrees to the integration error only; the
-    // step-halving test above bounds that error by 1e-3, here it is far smaller.
-    let off_grid = manoeuvre(p.clone(), 0.001, true);
+    // A communication step off the grid (2.5 ms) clips substeps, so it agrees to the
+    // integration error only, which the test above bounds.
+    let off_grid = manoeuvre(p.clone(), 0.0025, steer, a);
     for k in 0..3 {
         let rel = (off_grid.0[k] - runs[1].0[k]).abs() / runs[1].0[k].abs().max(1.0);
-        println!("1 ms vs 10 ms, final value {k}: {rel:e}");
-        assert!(rel <= 1e-5);
+        println!("2.5 ms vs 10 ms, final value {k}: {rel:e}");
+        assert!(rel <= BAND);
     }
     let mut p = Params::default();
     p.solver.kind = SolverKind::DormandPrince;
     let d: Vec<Key> = [0.001, 0.01, 0.1]
         .iter()
-        .map(|&c| manoeuvre(p.clone(), c, true))
+        .map(|&c| manoeuvre(p.clone(), c, steer, a))
         .collect();
     for k in 0..3 {
         let scale = d[1].0[k].abs().max(1.0);
@@ -114,5 +163,62 @@ fn communication_step_does_not_change_the_result() {
         );
         assert!((d[0].0[k] - d[1].0[k]).abs() <= 1e-4 * scale);
         assert!((d[2].0[k] - d[1].0[k]).abs() <= 1e-4 * scale);
+    }
+}
+
+/// Jacobian of the right-hand side by central differences.
+fn jacobian(v: &Vehicle) -> DMatrix<f64> {
+    let x0 = v.state().to_vec();
+    let mut a = DMatrix::<f64>::zeros(N_STATES, N_STATES);
+    let (mut fp, mut fm) = (vec![0.0; N_STATES], vec![0.0; N_STATES]);
+    for j in 0..N_STATES {
+        let h = 1e-7 * x0[j].abs().max(1e-3);
+        let (mut xp, mut xm) = (x0.clone(), x0.clone());
+        xp[j] += h;
+        xm[j] -= h;
+        v.rhs(&xp, &mut fp);
+        v.rhs(&xm, &mut fm);
+        for i in 0..N_STATES {
+            a[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+    }
+    a
+}
+
+/// Stability function of every two-stage second-order Runge-Kutta method.
+fn rk2_growth(z: Complex<f64>) -> f64 {
+    (1.0 + z + z * z / 2.0).norm()
+}
+
+#[test]
+fn default_step_is_inside_the_stability_region_for_every_preset() {
+    for preset in Preset::ALL {
+        for (speed, road_wheel_angle) in [(0.0, 0.0), (5.0, 0.0), (20.0, 0.0), (20.0, 0.03)] {
+            let mut p = preset.params();
+            p.initial_speed = speed;
+            let h = p.solver.step;
+            let sw = road_wheel_angle * p.steer.ratio;
+            let mut v = common::init(p);
+            v.inputs.steering_wheel_angle = sw;
+            common::run(&mut v, 3.0, 0.01, |_| {}).expect("settle");
+            let mut largest: f64 = 0.0;
+            for z in jacobian(&v).complex_eigenvalues().iter() {
+                largest = largest.max(z.norm());
+                // Modes that grow physically (a positive real part) may grow numerically.
+                if z.re < 0.0 {
+                    let g = rk2_growth(z * h);
+                    assert!(
+                        g <= 1.0 + 1e-9,
+                        "{} at {speed} m/s: eigenvalue {z} grows by {g} per step",
+                        preset.name()
+                    );
+                }
+            }
+            println!(
+                "{} at {speed} m/s, road-wheel angle {road_wheel_angle}: largest |lambda| {largest:.0} 1/s, h |lambda| {:.2} (real-axis limit 2)",
+                preset.name(),
+                h * largest
+            );
+        }
     }
 }

@@ -1,6 +1,14 @@
 //! The integrators against ODEs with analytic answers.
 
-use vehicle::solver::{DormandPrince, Integrator, OdeSystem, Rk4, SolverError};
+use vehicle::solver::{DormandPrince, FixedMethod, FixedStep, Integrator, OdeSystem, SolverError};
+
+fn rk2(h: f64) -> FixedStep {
+    FixedStep::new(FixedMethod::Rk2, h)
+}
+
+fn rk4(h: f64) -> FixedStep {
+    FixedStep::new(FixedMethod::Rk4, h)
+}
 
 /// Harmonic oscillator x'' = -w^2 x: x = cos(w t), x' = -w sin(w t).
 struct Oscillator {
@@ -29,15 +37,19 @@ fn ok<E>(_: f64, _: &[f64]) -> Result<(), E> {
     Ok(())
 }
 
-fn rk4_error(h: f64) -> f64 {
+/// Error at t = 10 s on the oscillator, and the evaluations used.
+fn oscillator_error<I: Integrator>(mut s: I) -> (f64, u64) {
     let mut sys = Oscillator { w: 2.0, calls: 0 };
-    let mut s = Rk4::new(h);
     let mut x = [1.0, 0.0];
     let mut t = 0.0;
     s.integrate(&mut sys, &mut t, &mut x, 10.0, ok::<()>)
-        .expect("rk4");
+        .expect("integrate");
     assert_eq!(t, 10.0);
-    (x[0] - (2.0f64 * 10.0).cos()).abs()
+    ((x[0] - (2.0f64 * 10.0).cos()).abs(), sys.calls)
+}
+
+fn rk4_error(h: f64) -> f64 {
+    oscillator_error(rk4(h)).0
 }
 
 #[test]
@@ -52,8 +64,27 @@ fn rk4_is_fourth_order_on_the_oscillator() {
 }
 
 #[test]
+fn rk2_is_second_order_with_two_evaluations_per_step() {
+    let ((e1, n1), (e2, _)) = (oscillator_error(rk2(0.01)), oscillator_error(rk2(0.005)));
+    println!(
+        "RK2 error h=0.01: {e1:e}, h=0.005: {e2:e}, ratio {:.2}",
+        e1 / e2
+    );
+    assert!(e1 < 2e-3);
+    assert!((e1 / e2 - 4.0).abs() < 0.3);
+    assert_eq!(n1, 2 * 1000);
+    // Clipping and the time argument of the stages, as for RK4 (y = exp(sin t)).
+    let mut s = rk2(0.0003);
+    let (mut x, mut t) = ([1.0], 0.0);
+    s.integrate(&mut Forced, &mut t, &mut x, 1.0, ok::<()>)
+        .expect("rk2");
+    assert_eq!(t, 1.0);
+    assert!((x[0] - 1.0f64.sin().exp()).abs() < 1e-7, "{}", x[0]);
+}
+
+#[test]
 fn rk4_clips_the_last_substep_and_follows_a_time_dependent_rhs() {
-    let mut s = Rk4::new(0.003);
+    let mut s = rk4(0.003);
     let mut x = [1.0];
     let mut t = 0.0;
     // 1.0 / 0.003 is not an integer: the last substep is shorter.
@@ -66,7 +97,7 @@ fn rk4_clips_the_last_substep_and_follows_a_time_dependent_rhs() {
 #[test]
 fn rk4_rejection_keeps_the_last_good_state() {
     let mut sys = Oscillator { w: 1.0, calls: 0 };
-    let mut s = Rk4::new(0.01);
+    let mut s = rk4(0.01);
     let mut x = [1.0, 0.0];
     let mut t = 0.0;
     // Reject once x drops below 0.5 (t = pi/3).
