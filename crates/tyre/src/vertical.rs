@@ -76,7 +76,10 @@ impl RollingResistance {
     /// model that applies rolling resistance as a force at the contact patch instead.
     pub fn force(&self, fz: f64, omega_re: f64) -> f64 {
         let fz = if fz > 0.0 { fz } else { 0.0 };
-        self.coefficient * fz * (omega_re / self.v_smooth.max(1e-6)).tanh()
+        let x = omega_re / self.v_smooth.max(1e-6);
+        // tanh rounds to exactly +-1 beyond |x| = 19.1: skip the call (the rolling wheel).
+        let sign = if x.abs() > 20.0 { x.signum() } else { x.tanh() };
+        self.coefficient * fz * sign
     }
 }
 

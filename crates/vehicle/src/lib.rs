@@ -309,7 +309,7 @@ impl Vehicle {
         o.ay = e.vdot + o.u * o.yaw_rate;
         o.az = e.wdot + o.roll_rate * o.v - o.pitch_rate * o.u;
         // Body slip angle, undefined at standstill (reported 0 there).
-        o.beta = if o.u.hypot(o.v) > 1e-3 {
+        o.beta = if o.u * o.u + o.v * o.v > 1e-6 {
             o.v.atan2(o.u)
         } else {
             0.0
@@ -321,7 +321,7 @@ impl Vehicle {
         o.x = x[idx::X];
         o.y = x[idx::Y];
         o.z = x[idx::Z];
-        o.speed = self.dx[idx::X].hypot(self.dx[idx::Y]);
+        o.speed = (self.dx[idx::X] * self.dx[idx::X] + self.dx[idx::Y] * self.dx[idx::Y]).sqrt();
         o.steer_angle = e.delta;
         let kingpin = e.kingpin[0] + e.kingpin[1];
         o.rack_force = -kingpin / self.params.steer.arm_length;
@@ -340,7 +340,7 @@ impl Vehicle {
             o.lift_off[i] = e.fz[i] <= 0.0;
             let cap = e.mu_peak[i] * e.fz[i];
             o.eta[i] = if cap > 0.0 {
-                e.fx[i].hypot(e.fy[i]) / cap
+                (e.fx[i] * e.fx[i] + e.fy[i] * e.fy[i]).sqrt() / cap
             } else {
                 0.0
             };

@@ -88,6 +88,14 @@ pub struct Derived {
     pub fz_static: [f64; 4],
     /// Static sprung-CG height (for heave), m.
     pub z_static: f64,
+    /// Moments of the unsprung masses about the sprung CG, for their horizontal inertia:
+    /// total mass (kg), first moment `sum m p` (kg m) and second moment `sum m p p^T`
+    /// (kg m^2) of the points that carry it, per direction (0: yaw-frame X at wheel-centre
+    /// height, 1: Y at roll-centre height). Summed pairwise, so exact zeros stay zeros for
+    /// a symmetric vehicle.
+    pub unsprung_mass: f64,
+    pub unsprung_first: [[f64; 3]; 2],
+    pub unsprung_second: [[[f64; 3]; 3]; 2],
 }
 
 /// What the geometric steer angles depend on (steering-wheel angle, rear angle, ratio,
@@ -224,43 +232,160 @@ pub(crate) fn ackermann(d0: f64, f: f64, track: f64, wheelbase: f64) -> [(f64, f
 }
 
 /// Solves `A x = b` for the symmetric positive definite 6x6 `A` by LDL^T (no pivoting, so
-/// mirror-image systems give bit-exact mirror-image solutions). `None` if `A` is not
-/// positive definite (or not finite).
+/// mirror-image systems give bit-exact mirror-image solutions; only the lower triangle is
+/// read). `None` if `A` is not positive definite (or not finite).
 fn solve_spd6(a: &[[f64; 6]; 6], b: [f64; 6]) -> Option<[f64; 6]> {
+    // l[i][k] (k < i) is L; ld[i][k] = l[i][k] d[k]; inv_d[j] = 1 / d[j]. Every loop runs
+    // over the full 0..6 with the triangle as a condition, so the compiler unrolls the whole
+    // factorisation into straight-line code.
     let mut l = [[0.0; 6]; 6];
-    let mut dg = [0.0; 6];
+    let mut ld = [[0.0; 6]; 6];
+    let mut inv_d = [0.0; 6];
     for j in 0..6 {
         let mut djj = a[j][j];
-        for k in 0..j {
-            djj -= l[j][k] * l[j][k] * dg[k];
+        for k in 0..6 {
+            if k < j {
+                djj -= l[j][k] * ld[j][k];
+            }
         }
-        if !(djj > 0.0 && djj.is_finite()) {
+        if !(djj > 0.0 && djj < f64::INFINITY) {
             return None;
         }
-        dg[j] = djj;
-        for i in j + 1..6 {
-            let mut v = a[i][j];
-            for k in 0..j {
-                v -= l[i][k] * l[j][k] * dg[k];
+        let r = 1.0 / djj;
+        inv_d[j] = r;
+        for i in 0..6 {
+            if i > j {
+                let mut v = a[i][j];
+                for k in 0..6 {
+                    if k < j {
+                        v -= l[i][k] * ld[j][k];
+                    }
+                }
+                ld[i][j] = v;
+                l[i][j] = v * r;
             }
-            l[i][j] = v / djj;
         }
     }
     let mut y = b;
     for i in 0..6 {
-        for k in 0..i {
-            y[i] -= l[i][k] * y[k];
+        for k in 0..6 {
+            if k < i {
+                y[i] -= l[i][k] * y[k];
+            }
         }
     }
     for i in 0..6 {
-        y[i] /= dg[i];
+        y[i] *= inv_d[i];
     }
-    for i in (0..6).rev() {
-        for k in i + 1..6 {
-            y[i] -= l[k][i] * y[k];
+    for ii in 0..6 {
+        let i = 5 - ii;
+        for k in 0..6 {
+            if k > i {
+                y[i] -= l[k][i] * y[k];
+            }
         }
     }
     Some(y)
+}
+
+/// `(sin e, cos e)` by their Taylor series for the small angles of body roll and pitch and of
+/// compliance steer: exact to rounding for |e| < 0.25 rad (the first omitted terms are below
+/// 1e-21 relative), and cheaper than the library's `sin_cos`, which is used beyond.
+fn small_sin_cos(e: f64) -> (f64, f64) {
+    const S: [f64; 6] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362880.0,
+        -1.0 / 39916800.0,
+        1.0 / 6227020800.0,
+    ];
+    const C: [f64; 7] = [
+        -0.5,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40320.0,
+        -1.0 / 3628800.0,
+        1.0 / 479001600.0,
+        -1.0 / 87178291200.0,
+    ];
+    if !(e.abs() < 0.25) {
+        return e.sin_cos();
+    }
+    let z = e * e;
+    let ps = S[0] + z * (S[1] + z * (S[2] + z * (S[3] + z * (S[4] + z * S[5]))));
+    let pc = C[0] + z * (C[1] + z * (C[2] + z * (C[3] + z * (C[4] + z * (C[5] + z * C[6])))));
+    (e + e * z * ps, 1.0 + z * pc)
+}
+
+/// The unsprung masses ride with the body horizontally (yaw-frame X at wheel-centre height,
+/// Y at roll-centre height) and move freely in world Z. Their horizontal inertia adds
+/// `sum m J^T J` to the mass matrix `mm` and `-sum m J^T c` to the generalised force `q`,
+/// with `J = [h, p x h]` the map from the body velocities to the velocity of the point `p`
+/// along the horizontal direction `h` (body components) and `c = h . (w x v + w x (w x p))`
+/// its velocity-dependent acceleration. `h` is the same for every corner, so the sums need
+/// only the masses' moments (`Derived::unsprung_*`): with `H = [h]x`, `s = sum m p` and
+/// `S = sum m p p^T`, `sum m J^T J = [[M h h^T, h (s x h)^T], [(s x h) h^T, H S H^T]]`, and
+/// `c = h . (w x v) + g . p` with `g = (h . w) w - |w|^2 h`, so
+/// `sum m c J = [(M a + g . s) h, (a s + S g) x h]`, `a = h . (w x v)`.
+fn unsprung_inertia(
+    d: &Derived,
+    tilt: &Tilt,
+    om: [f64; 3],
+    wv: [f64; 3],
+    mm: &mut [[f64; 6]; 6],
+    q: &mut Wrench,
+) {
+    let m = d.unsprung_mass;
+    let w2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
+    for (dir, h) in [tilt.row_x(), tilt.row_y()].into_iter().enumerate() {
+        let s1 = d.unsprung_first[dir];
+        let s2 = &d.unsprung_second[dir];
+        let sh = cross(s1, h);
+        // H S H^T, column by column: (H S)^T has rows h x S_k, and H (H S)^T = H S H^T.
+        let hs = [cross(h, s2[0]), cross(h, s2[1]), cross(h, s2[2])];
+        let hst = [
+            [hs[0][0], hs[1][0], hs[2][0]],
+            [hs[0][1], hs[1][1], hs[2][1]],
+            [hs[0][2], hs[1][2], hs[2][2]],
+        ];
+        let b = [cross(h, hst[0]), cross(h, hst[1]), cross(h, hst[2])];
+        // Each entry computed once and written to both triangles (bit-symmetric).
+        for r in 0..3 {
+            for c in 0..3 {
+                let v = h[r] * sh[c];
+                mm[r][3 + c] += v;
+                mm[3 + c][r] += v;
+                if c <= r {
+                    let (t, u) = (m * h[r] * h[c], b[r][c]);
+                    mm[r][c] += t;
+                    mm[3 + r][3 + c] += u;
+                    if c < r {
+                        mm[c][r] += t;
+                        mm[3 + c][3 + r] += u;
+                    }
+                }
+            }
+        }
+        let a = h[0] * wv[0] + h[1] * wv[1] + h[2] * wv[2];
+        let hw = h[0] * om[0] + h[1] * om[1] + h[2] * om[2];
+        let g = [
+            hw * om[0] - w2 * h[0],
+            hw * om[1] - w2 * h[1],
+            hw * om[2] - w2 * h[2],
+        ];
+        let lin = m * a + (g[0] * s1[0] + g[1] * s1[1] + g[2] * s1[2]);
+        let sg = [
+            s2[0][0] * g[0] + s2[0][1] * g[1] + s2[0][2] * g[2],
+            s2[1][0] * g[0] + s2[1][1] * g[1] + s2[1][2] * g[2],
+            s2[2][0] * g[0] + s2[2][1] * g[1] + s2[2][2] * g[2],
+        ];
+        let mom = cross([a * s1[0] + sg[0], a * s1[1] + sg[1], a * s1[2] + sg[2]], h);
+        for k in 0..3 {
+            q.f[k] -= lin * h[k];
+            q.m[k] -= mom[k];
+        }
+    }
 }
 
 /// The right-hand side with everything it reads.
@@ -281,8 +406,8 @@ impl crate::solver::OdeSystem for Rhs<'_> {
 pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e: &mut Eval) {
     use idx::*;
     let g = p.vehicle.gravity;
-    let (sp, cp) = x[ROLL].sin_cos();
-    let (st, ct) = x[PITCH].sin_cos();
+    let (sp, cp) = small_sin_cos(x[ROLL]);
+    let (st, ct) = small_sin_cos(x[PITCH]);
     let (sy, cy) = x[YAW].sin_cos();
     let tilt = Tilt { sp, cp, st, ct };
     let vel = [x[U], x[V], x[W]];
@@ -421,31 +546,33 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         e.mu_peak[i] = f.mu_peak;
     }
     let mut delta = [0.0; 4];
+    // Compliance steer turns both wheels of an axle by the same small angle `eps` (0 without
+    // compliance, which leaves the geometric sines and cosines exact).
+    let mut dsc = [(0.0, 1.0); 4];
     for k in 0..2 {
-        let fy_axle = e.fy[2 * k] + e.fy[2 * k + 1];
+        let eps = p.steer.compliance[k] * (e.fy[2 * k] + e.fy[2 * k + 1]);
+        let (se, ce) = if eps == 0.0 {
+            (0.0, 1.0)
+        } else {
+            small_sin_cos(eps)
+        };
         for i in [2 * k, 2 * k + 1] {
-            delta[i] = geom[i].0 - p.steer.compliance[k] * fy_axle;
+            let (g, s, c) = geom[i];
+            delta[i] = g - eps;
+            dsc[i] = (s * ce - c * se, c * ce + s * se);
         }
     }
     e.delta = delta;
 
     // --- Forces on the body, per corner, then summed pairwise (mirror-exact). ---
-    let h = p.vehicle.cg_height;
-    let l = p.vehicle.wheelbase;
+    let h_over_l = p.vehicle.cg_height / p.vehicle.wheelbase;
     let mut wr = [Wrench::default(); 4];
-    let mut mass = [[0.0; 21]; 4];
     let mut fxy = [[0.0; 2]; 4];
     let mut fjack = [0.0; 4];
     let mut fanti = [0.0; 4];
-    let mut dsc = [(0.0, 1.0); 4];
     for i in 0..4 {
         let k = corner_axle(i);
-        let (s, c) = if p.steer.compliance[k] == 0.0 {
-            (geom[i].1, geom[i].2)
-        } else {
-            delta[i].sin_cos()
-        };
-        dsc[i] = (s, c);
+        let (s, c) = dsc[i];
         let fxx = c * e.fx[i] - s * e.fy[i];
         let fyy = s * e.fx[i] + c * e.fy[i];
         fxy[i] = [fxx, fyy];
@@ -453,47 +580,25 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         e.jack[i] = fjack[i];
         // Anti-dive/anti-squat: links carry `f` of the pitch load transfer of this force.
         let sign = if k == 0 { -1.0 } else { 1.0 };
-        fanti[i] = sign * p.susp[k].anti_pitch * fxx * h / l;
+        fanti[i] = sign * p.susp[k].anti_pitch * fxx * h_over_l;
+        // Longitudinal force at the wheel centre's x, y and ground height; lateral force,
+        // suspension and anti-pitch forces at the spring point (roll-centre height); the
+        // jacking force on the centreline at the same x and height, written as acting at the
+        // spring point plus the moment of its offset `(0, -y_s, 0)`.
         let w = &mut wr[i];
         w.add(&tilt, [d.cx[i], d.wy[i], -h_s], [fxx, 0.0, 0.0]);
         w.add(
             &tilt,
             [d.cx[i], d.sy[i], d.z_rc[i]],
-            [0.0, fyy, fsusp[i] + fanti[i]],
+            [0.0, fyy, fsusp[i] + fanti[i] + fjack[i]],
         );
-        w.add(&tilt, [d.cx[i], 0.0, d.z_rc[i]], [0.0, 0.0, fjack[i]]);
-        // The unsprung masses ride with the body horizontally (yaw-frame X at wheel-centre
-        // height, Y at roll-centre height) and move freely in world Z: their horizontal
-        // inertia adds `m J^T J` to the mass matrix and `-m J^T (h . c)` to the forces,
-        // `J = [h, p x h]` the map from body velocities to the point's velocity along the
-        // horizontal direction `h` (body components), `c` its velocity-dependent acceleration.
-        let m = d.m_u[i];
-        let wv = cross(om, vel);
-        let rows = [
-            (tilt.row_x(), [d.cx[i], d.wy[i], d.z_wc[i]]),
-            (tilt.row_y(), [d.cx[i], d.wy[i], d.z_rc[i]]),
-        ];
-        let mc = &mut mass[i];
-        for (h, pt) in rows {
-            let ph = cross(pt, h);
-            let j = [h[0], h[1], h[2], ph[0], ph[1], ph[2]];
-            let oo = cross(om, cross(om, pt));
-            let c = h[0] * (wv[0] + oo[0]) + h[1] * (wv[1] + oo[1]) + h[2] * (wv[2] + oo[2]);
-            let mut n = 0;
-            for r in 0..6 {
-                let mj = m * j[r];
-                for col in r..6 {
-                    mc[n] += mj * j[col];
-                    n += 1;
-                }
-            }
-            for k in 0..3 {
-                w.f[k] -= m * c * j[k];
-                w.m[k] -= m * c * j[3 + k];
-            }
-        }
+        let jb = tilt.to_body([0.0, 0.0, fjack[i]]);
+        w.m[0] -= d.sy[i] * jb[2];
+        w.m[2] += d.sy[i] * jb[0];
     }
     let mut q = wr[0].plus(&wr[1]).plus(&wr[2].plus(&wr[3]));
+    let mut mm = [[0.0; 6]; 6];
+    unsprung_inertia(d, &tilt, om, cross(om, vel), &mut mm, &mut q);
 
     // Gravity, aerodynamics, gyroscopic terms of the sprung body.
     let m_s = d.m_s;
@@ -531,18 +636,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         body.m[k] -= gyro[k];
     }
     q = q.plus(&body);
-    // Composite mass matrix: sprung body plus the unsprung horizontal inertia (pairwise
-    // sums keep left/right mirror images bit-exact).
-    let mut mm = [[0.0; 6]; 6];
-    let mut n = 0;
-    for r in 0..6 {
-        for c in r..6 {
-            let v = (mass[0][n] + mass[1][n]) + (mass[2][n] + mass[3][n]);
-            mm[r][c] = v;
-            mm[c][r] = v;
-            n += 1;
-        }
-    }
+    // Composite mass matrix: the unsprung horizontal inertia plus the sprung body.
     for k in 0..3 {
         mm[k][k] += m_s;
     }
@@ -744,6 +838,17 @@ pub fn initialise(p: &Params, x: &mut [f64]) -> Result<Derived, String> {
         }
         d.fz_static[i] = load + m_u[i] * g;
     }
+    d.unsprung_mass = (m_u[0] + m_u[1]) + (m_u[2] + m_u[3]);
+    for (dir, z) in [d.z_wc, d.z_rc].iter().enumerate() {
+        let pts: [[f64; 3]; 4] = std::array::from_fn(|i| [d.cx[i], d.wy[i], z[i]]);
+        let pair = |f: &dyn Fn(usize) -> f64| (f(0) + f(1)) + (f(2) + f(3));
+        for r in 0..3 {
+            d.unsprung_first[dir][r] = pair(&|i| m_u[i] * pts[i][r]);
+            for c in 0..3 {
+                d.unsprung_second[dir][r][c] = pair(&|i| m_u[i] * pts[i][r] * pts[i][c]);
+            }
+        }
+    }
     // Body attitude from the static deflections (front and rear means).
     let xf = 0.5 * (d.x_static[0] + d.x_static[1]);
     let xr = 0.5 * (d.x_static[2] + d.x_static[3]);
@@ -854,4 +959,43 @@ pub fn refine_static(
         }
     }
     Err("static equilibrium: Newton iteration did not converge in 30 steps (springs too soft for the load?)".into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_sin_cos_matches_the_library_and_is_odd() {
+        for k in -25000..=25000 {
+            let e = k as f64 * 1e-5 + 1e-9;
+            let (s, c) = small_sin_cos(e);
+            let (s0, c0) = e.sin_cos();
+            assert!((s - s0).abs() <= 2.0 * f64::EPSILON * s0.abs(), "sin {e}");
+            assert!((c - c0).abs() <= f64::EPSILON, "cos {e}");
+            assert_eq!(small_sin_cos(-e), (-s, c));
+        }
+        assert_eq!(small_sin_cos(0.3), 0.3f64.sin_cos());
+    }
+
+    #[test]
+    fn solve_spd6_solves_and_rejects_indefinite() {
+        let mut a = [[0.0; 6]; 6];
+        for i in 0..6 {
+            for j in 0..6 {
+                a[i][j] = 1.0 / (1.0 + (i as f64 - j as f64).abs());
+            }
+            a[i][i] += 2.0;
+        }
+        let x = [1.0, -2.0, 0.5, 3.0, -1.0, 0.25];
+        let b: [f64; 6] = std::array::from_fn(|i| (0..6).map(|j| a[i][j] * x[j]).sum());
+        let y = solve_spd6(&a, b).expect("positive definite");
+        for i in 0..6 {
+            assert!((y[i] - x[i]).abs() < 1e-14, "{y:?}");
+        }
+        a[3][3] = -1.0;
+        assert!(solve_spd6(&a, b).is_none());
+        a[3][3] = f64::NAN;
+        assert!(solve_spd6(&a, b).is_none());
+    }
 }
