@@ -40,6 +40,7 @@
 use serde::{Deserialize, Serialize};
 
 mod burckhardt;
+pub mod elementary;
 mod linear;
 mod magic_formula;
 mod trail;
@@ -180,6 +181,17 @@ impl ForceLaw for TyreParams {
 }
 
 impl TyreParams {
+    /// Forces of four wheels (vehicle corner order). When all four use the Magic Formula they
+    /// are evaluated in lockstep ([`MagicFormula::forces_n`]), otherwise one by one; the
+    /// results are the same either way.
+    pub fn forces4(params: [&TyreParams; 4], inputs: &[TyreInput; 4]) -> [TyreForces; 4] {
+        if params.iter().all(|p| p.law == LawKind::MagicFormula) {
+            MagicFormula::forces_n(params.map(|p| &p.mf), inputs)
+        } else {
+            std::array::from_fn(|k| params[k].forces(&inputs[k]))
+        }
+    }
+
     /// Slips to pass to [`ForceLaw::forces`] from the transient states `k` (lagged slip ratio)
     /// and `a` (lagged tangent of the slip angle), with the low-speed damping added
     /// ([`LowSpeed::slips`]). Returns `(kappa, alpha)`, alpha in rad.

@@ -5,11 +5,12 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::elementary::{atan, sin};
 use crate::trail::brush_trail_fraction;
 use crate::{norm, ForceLaw, TyreForces, TyreInput};
 
 /// The four factors and two shifts of one Magic Formula curve at one load (Hassan eq 8).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MfCurve {
     /// Stiffness factor B, 1/rad (lateral) or - (longitudinal).
     pub b: f64,
@@ -29,18 +30,19 @@ impl MfCurve {
     /// Pure-slip force `D sin(C atan(B x - E (B x - atan(B x)))) + S_v`, `x = slip + S_h`.
     pub fn force(&self, slip: f64) -> f64 {
         let bx = self.b * (slip + self.sh);
-        self.d * (self.c * (bx - self.e * (bx - bx.atan())).atan()).sin() + self.sv
+        self.d * sin(self.c * atan(bx - self.e * (bx - atan(bx)))) + self.sv
     }
 }
 
 /// `sin(C atan(z - E (z - atan z))) / rho` with `z = rho / C`: the pure-slip curve per unit
 /// normalised slip. Tends to 1 at `rho = 0`, so the combined forces have no 0/0 at zero slip.
+#[inline(always)]
 fn curve_per_rho(rho: f64, c: f64, e: f64) -> f64 {
     if rho < 1e-9 {
         return 1.0;
     }
     let z = rho / c;
-    (c * (z - e * (z - z.atan())).atan()).sin() / rho
+    sin(c * atan(z - e * (z - atan(z)))) / rho
 }
 
 /// Simple Magic Formula tyre. Field names are MF 5.2 `.tir` keywords so property files map
@@ -176,6 +178,7 @@ const MU_FLOOR: f64 = 1e-9;
 const C_FLOOR: f64 = 1e-6;
 
 /// Load-dependent quantities of one evaluation, per unit load so that nothing divides by F_z.
+#[derive(Clone, Copy, Default)]
 struct Loaded {
     fz: f64,
     dfz: f64,
@@ -278,39 +281,66 @@ impl ForceLaw for MagicFormula {
     /// (overview seed). In pure slip this is exactly Hassan eq 8. Vertical shifts are added
     /// after and the result is clipped back onto the ellipse if they push it outside.
     fn forces(&self, i: &TyreInput) -> TyreForces {
-        let l = self.loaded(i.fz, i.gamma, i.mu_scale);
-        let cx = self.curve_x(&l, i.kappa);
-        let cy = self.curve_y(&l, i.gamma);
-        // Normalised slips u = K x / D = B C x.
-        let ux = cx.b * cx.c * (i.kappa + cx.sh);
-        let uy = cy.b * cy.c * (i.alpha + cy.sh);
-        let rho = norm(ux, uy);
-        let mut fx = cx.d * ux * curve_per_rho(rho, cx.c, cx.e) + cx.sv;
-        let mut fy = cy.d * uy * curve_per_rho(rho, cy.c, cy.e) + cy.sv;
+        Self::forces_n([self], &[*i])[0]
+    }
+}
 
-        // Ellipse radius along the force (or slip) direction: the peak friction available in
-        // the direction the tyre is pulling, so eta reaches 1 at the pure-slip peaks.
-        let (dx, dy) = if fx != 0.0 || fy != 0.0 {
-            (fx, fy)
-        } else {
-            (ux * l.mu_x, uy * l.mu_y)
-        };
-        let mu_peak = ellipse_radius(l.mu_x, l.mu_y, dx, dy);
-        let limit = mu_peak * l.fz;
-        let f = norm(fx, fy);
-        if f > limit && f > 0.0 {
-            fx *= limit / f;
-            fy *= limit / f;
+impl MagicFormula {
+    /// [`ForceLaw::forces`] of `N` tyres in lockstep: each stage runs for every tyre before
+    /// the next, so the processor overlaps the tyres' chains of `atan` and `sin` instead of
+    /// waiting on one. Each tyre's result is the same as evaluating it alone.
+    pub fn forces_n<const N: usize>(
+        laws: [&MagicFormula; N],
+        inputs: &[TyreInput; N],
+    ) -> [TyreForces; N] {
+        let mut l = [Loaded::default(); N];
+        let mut cx = [MfCurve::default(); N];
+        let mut cy = [MfCurve::default(); N];
+        let (mut ux, mut uy, mut rho) = ([0.0; N], [0.0; N], [0.0; N]);
+        for k in 0..N {
+            let (m, i) = (laws[k], &inputs[k]);
+            l[k] = m.loaded(i.fz, i.gamma, i.mu_scale);
+            cx[k] = m.curve_x(&l[k], i.kappa);
+            cy[k] = m.curve_y(&l[k], i.gamma);
+            // Normalised slips u = K x / D = B C x.
+            ux[k] = cx[k].b * cx[k].c * (i.kappa + cx[k].sh);
+            uy[k] = cy[k].b * cy[k].c * (i.alpha + cy[k].sh);
+            rho[k] = norm(ux[k], uy[k]);
         }
-
-        let fz0 = self.FNOMIN.max(1.0);
-        let t0 = (self.UNLOADED_RADIUS * l.fz / fz0 * (self.QDZ1 + self.QDZ2 * l.dfz)).max(0.0);
-        TyreForces {
-            fx,
-            fy,
-            mz: -t0 * brush_trail_fraction(rho) * fy,
-            mu_peak,
+        let (mut gx, mut gy) = ([0.0; N], [0.0; N]);
+        for k in 0..N {
+            gx[k] = curve_per_rho(rho[k], cx[k].c, cx[k].e);
+            gy[k] = curve_per_rho(rho[k], cy[k].c, cy[k].e);
         }
+        let mut out = [TyreForces::default(); N];
+        for k in 0..N {
+            let (m, l, cx, cy) = (laws[k], &l[k], &cx[k], &cy[k]);
+            let mut fx = cx.d * ux[k] * gx[k] + cx.sv;
+            let mut fy = cy.d * uy[k] * gy[k] + cy.sv;
+            // Ellipse radius along the force (or slip) direction: the peak friction available
+            // in the direction the tyre is pulling, so eta reaches 1 at the pure-slip peaks.
+            let (dx, dy) = if fx != 0.0 || fy != 0.0 {
+                (fx, fy)
+            } else {
+                (ux[k] * l.mu_x, uy[k] * l.mu_y)
+            };
+            let mu_peak = ellipse_radius(l.mu_x, l.mu_y, dx, dy);
+            let limit = mu_peak * l.fz;
+            let f = norm(fx, fy);
+            if f > limit && f > 0.0 {
+                fx *= limit / f;
+                fy *= limit / f;
+            }
+            let fz0 = m.FNOMIN.max(1.0);
+            let t0 = (m.UNLOADED_RADIUS * l.fz / fz0 * (m.QDZ1 + m.QDZ2 * l.dfz)).max(0.0);
+            out[k] = TyreForces {
+                fx,
+                fy,
+                mz: -t0 * brush_trail_fraction(rho[k]) * fy,
+                mu_peak,
+            };
+        }
+        out
     }
 }
 
@@ -336,7 +366,8 @@ mod tests {
         let (c, e, rho) = (1.3, -1.0, 0.7);
         let z: f64 = rho / c;
         let direct = (c * (z - e * (z - z.atan())).atan()).sin() / rho;
-        assert!((curve_per_rho(rho, c, e) - direct).abs() < 1e-15);
+        // The crate's atan and sin are within about an ulp of the library's.
+        assert!((curve_per_rho(rho, c, e) - direct).abs() < 4e-16);
         assert!((curve_per_rho(1e-6, c, e) - 1.0).abs() < 1e-9);
     }
 

@@ -90,7 +90,7 @@ impl LowSpeed {
         let w = self.weight(vx);
         let kappa = k + w * self.c_kappa * (omega_re - vx);
         let tan_alpha = a - w * self.c_alpha * vy;
-        (kappa, tan_alpha.atan())
+        (kappa, crate::elementary::atan(tan_alpha))
     }
 }
 

@@ -6,7 +6,7 @@
 //! `v_yaw = A v_body` with `A = Ry(theta) Rx(phi)`.
 
 use serde::{Deserialize, Serialize};
-use tyre::{ForceLaw, TyreInput};
+use tyre::{TyreInput, TyreParams};
 
 use crate::elements::{air_pipe_accel, damper_force, spring_force, stop_force};
 use crate::io::Inputs;
@@ -517,6 +517,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
             g
         }
     };
+    let mut tins = [TyreInput::default(); 4];
     for i in 0..4 {
         let k = corner_axle(i);
         let (_, s, c) = geom[i];
@@ -530,7 +531,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
             SuspensionKind::Independent => -p.susp[k].camber_roll_coeff * x[ROLL],
             SuspensionKind::SolidAxle => -x[ZU + 2 * k + 1],
         };
-        let tin = TyreInput {
+        tins[i] = TyreInput {
             fz: fz[i],
             kappa,
             alpha,
@@ -539,7 +540,10 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
             mu_scale: inp.friction_scale[i],
             surface: p.surface[i],
         };
-        let f = p.tyre[k].forces(&tin);
+    }
+    let tp = &p.tyre;
+    let forces = TyreParams::forces4([&tp[0], &tp[0], &tp[1], &tp[1]], &tins);
+    for (i, f) in forces.iter().enumerate() {
         e.fx[i] = f.fx;
         e.fy[i] = f.fy;
         e.mz[i] = f.mz;
