@@ -419,10 +419,9 @@ impl<M: Model> Instance<M> {
         type_name: &str,
         read: impl Fn(&Accessor<M>, &M) -> Option<T>,
     ) -> fmi2Status {
-        let table = Arc::clone(&self.table);
         for (k, (vr, slot)) in vrs.iter().zip(out.iter_mut()).enumerate() {
             let v = match self.variable_at(k, *vr) {
-                Ok(r) => &table[r],
+                Ok(r) => &self.table[r],
                 Err(m) => return self.fail(func, fmi2Error, &m),
             };
             match read(&v.accessor, &self.core.model) {

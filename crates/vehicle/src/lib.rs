@@ -25,6 +25,7 @@ pub use io::{Inputs, Outputs};
 pub use model::{idx, Derived, N_STATES};
 pub use params::*;
 use solver::{DormandPrince, FixedMethod, FixedStep, Integrator, SolverError};
+use tyre::elementary::atan;
 
 /// Why `advance_to` stopped. The vehicle keeps the last good state and time.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -309,10 +310,12 @@ impl Vehicle {
         o.ay = e.vdot + o.u * o.yaw_rate;
         o.az = e.wdot + o.roll_rate * o.v - o.pitch_rate * o.u;
         // Body slip angle, undefined at standstill (reported 0 there).
-        o.beta = if o.u * o.u + o.v * o.v > 1e-6 {
-            o.v.atan2(o.u)
-        } else {
+        o.beta = if o.u * o.u + o.v * o.v <= 1e-6 {
             0.0
+        } else if o.u > 0.0 {
+            atan(o.v / o.u)
+        } else {
+            o.v.atan2(o.u)
         };
         o.roll = x[idx::ROLL];
         o.pitch = x[idx::PITCH];
@@ -334,7 +337,7 @@ impl Vehicle {
             o.fz[i] = e.fz[i];
             o.mz[i] = e.mz[i];
             o.slip_ratio[i] = x[idx::KAPPA + i];
-            o.slip_angle[i] = x[idx::ALPHA + i].atan();
+            o.slip_angle[i] = atan(x[idx::ALPHA + i]);
             o.omega[i] = x[idx::OMEGA + i];
             o.contact_gap[i] = e.gap[i];
             o.lift_off[i] = e.fz[i] <= 0.0;
