@@ -129,3 +129,44 @@ fn zero_slip_gives_no_force_but_camber_thrust_for_the_magic_formula() {
     );
     assert!(f.fx == 0.0 && (f.fy - 59.4).abs() < 0.5, "{f:?}");
 }
+
+#[test]
+fn four_wheels_at_once_equal_each_wheel_alone_bit_for_bit() {
+    let inputs: [TyreInput; 4] = std::array::from_fn(|i| TyreInput {
+        fz: [4200.0, 3100.0, 0.0, 5200.0][i],
+        kappa: [-0.04, 0.2, 0.1, -1.0][i],
+        alpha: [0.06, -0.3, 0.0, 1.2][i],
+        gamma: [0.01, -0.02, 0.0, 0.03][i],
+        vx: 20.0,
+        mu_scale: [1.0, 0.6, 1.0, 0.0][i],
+        surface: [
+            Surface::DryAsphalt,
+            Surface::WetGravel,
+            Surface::Ice,
+            Surface::DryAsphalt,
+        ][i],
+    });
+    let mf = TyreParams::default();
+    let mut rear = TyreParams::default();
+    rear.mf.PCY1 = 1.5;
+    rear.mf.PEY1 = 0.2;
+    let other = TyreParams {
+        law: LawKind::Burckhardt,
+        ..Default::default()
+    };
+    // All Magic Formula (the lockstep path), and mixed laws (one by one).
+    for params in [[&mf, &mf, &rear, &rear], [&mf, &mf, &other, &other]] {
+        let together = TyreParams::forces4(params, &inputs);
+        for i in 0..4 {
+            let alone = params[i].forces(&inputs[i]);
+            for (a, b) in [
+                (together[i].fx, alone.fx),
+                (together[i].fy, alone.fy),
+                (together[i].mz, alone.mz),
+                (together[i].mu_peak, alone.mu_peak),
+            ] {
+                assert_eq!(a.to_bits(), b.to_bits(), "wheel {i}");
+            }
+        }
+    }
+}
