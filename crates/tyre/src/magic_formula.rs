@@ -34,15 +34,13 @@ impl MfCurve {
     }
 }
 
-/// `sin(C atan(z - E (z - atan z))) / rho` with `z = rho / C`: the pure-slip curve per unit
-/// normalised slip. Tends to 1 at `rho = 0`, so the combined forces have no 0/0 at zero slip.
+/// `sin(C atan(z - E (z - atan z)))` with `z = rho / C`: the pure-slip curve at normalised
+/// slip `rho`. Divided by `rho` it tends to 1 at `rho = 0`, so the combined forces have no
+/// 0/0 at zero slip (`forces_n` uses 1 below `rho = 1e-9`).
 #[inline(always)]
-fn curve_per_rho(rho: f64, c: f64, e: f64) -> f64 {
-    if rho < 1e-9 {
-        return 1.0;
-    }
+fn curve(rho: f64, c: f64, e: f64) -> f64 {
     let z = rho / c;
-    sin(c * atan(z - e * (z - atan(z)))) / rho
+    sin(c * atan(z - e * (z - atan(z))))
 }
 
 /// Simple Magic Formula tyre. Field names are MF 5.2 `.tir` keywords so property files map
@@ -181,6 +179,8 @@ const C_FLOOR: f64 = 1e-6;
 #[derive(Clone, Copy, Default)]
 struct Loaded {
     fz: f64,
+    /// `F_z / F_z0` and `dfz = F_z / F_z0 - 1`.
+    fz_n: f64,
     dfz: f64,
     mu_x: f64,
     mu_y: f64,
@@ -194,7 +194,9 @@ impl MagicFormula {
     fn loaded(&self, fz: f64, gamma: f64, mu_scale: f64) -> Loaded {
         let fz = if fz > 0.0 { fz } else { 0.0 };
         let fz0 = self.FNOMIN.max(1.0);
-        let dfz = (fz - fz0) / fz0;
+        // F_z / F_z0 once (three terms use it).
+        let fz_n = fz / fz0;
+        let dfz = fz_n - 1.0;
         let scale = if mu_scale > 0.0 { mu_scale } else { 0.0 };
         let g2 = gamma * gamma;
         let mu_x =
@@ -215,10 +217,11 @@ impl MagicFormula {
         } else {
             1e-9
         };
-        let q = fz / (pky2 * fz0);
+        let q = fz_n / pky2;
         let ky = 2.0 * self.PKY1 / (pky2 * (1.0 + q * q)) * (1.0 - self.PKY3 * gamma.abs());
         Loaded {
             fz,
+            fz_n,
             dfz,
             mu_x,
             mu_y,
@@ -307,10 +310,14 @@ impl MagicFormula {
             uy[k] = cy[k].b * cy[k].c * (i.alpha + cy[k].sh);
             rho[k] = norm(ux[k], uy[k]);
         }
-        let (mut gx, mut gy) = ([0.0; N], [0.0; N]);
+        // The curves per unit rho (1 at rho = 0, so no 0/0 at zero slip).
+        let (mut gx, mut gy) = ([1.0; N], [1.0; N]);
         for k in 0..N {
-            gx[k] = curve_per_rho(rho[k], cx[k].c, cx[k].e);
-            gy[k] = curve_per_rho(rho[k], cy[k].c, cy[k].e);
+            if rho[k] >= 1e-9 {
+                let inv = 1.0 / rho[k];
+                gx[k] = curve(rho[k], cx[k].c, cx[k].e) * inv;
+                gy[k] = curve(rho[k], cy[k].c, cy[k].e) * inv;
+            }
         }
         let mut out = [TyreForces::default(); N];
         for k in 0..N {
@@ -331,8 +338,7 @@ impl MagicFormula {
                 fx *= limit / f;
                 fy *= limit / f;
             }
-            let fz0 = m.FNOMIN.max(1.0);
-            let t0 = (m.UNLOADED_RADIUS * l.fz / fz0 * (m.QDZ1 + m.QDZ2 * l.dfz)).max(0.0);
+            let t0 = (m.UNLOADED_RADIUS * l.fz_n * (m.QDZ1 + m.QDZ2 * l.dfz)).max(0.0);
             out[k] = TyreForces {
                 fx,
                 fy,
@@ -361,14 +367,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn curve_per_rho_is_one_at_zero_and_matches_sine_form() {
-        assert_eq!(curve_per_rho(0.0, 1.3, -1.0), 1.0);
+    fn curve_per_rho_tends_to_one_and_matches_sine_form() {
+        assert_eq!(curve(0.0, 1.3, -1.0), 0.0);
         let (c, e, rho) = (1.3, -1.0, 0.7);
         let z: f64 = rho / c;
-        let direct = (c * (z - e * (z - z.atan())).atan()).sin() / rho;
+        let direct = (c * (z - e * (z - z.atan())).atan()).sin();
         // The crate's atan and sin are within about an ulp of the library's.
-        assert!((curve_per_rho(rho, c, e) - direct).abs() < 4e-16);
-        assert!((curve_per_rho(1e-6, c, e) - 1.0).abs() < 1e-9);
+        assert!((curve(rho, c, e) - direct).abs() < 4e-16);
+        assert!((curve(1e-6, c, e) / 1e-6 - 1.0).abs() < 1e-9);
     }
 
     #[test]

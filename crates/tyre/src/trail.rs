@@ -10,7 +10,7 @@
 /// which is the same for every law, so each law's trail falls where its force saturates.
 /// The fraction is 1 at zero slip and goes to zero with zero slope (C2) at `rho = 3`.
 pub fn brush_trail_fraction(rho: f64) -> f64 {
-    let psi = rho.abs() / 3.0;
+    let psi = rho.abs() * (1.0 / 3.0);
     if psi >= 1.0 || psi.is_nan() {
         return 0.0;
     }
