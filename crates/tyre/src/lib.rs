@@ -208,6 +208,6 @@ impl TyreParams {
 /// Euclidean length of `(x, y)`. `f64::hypot` guards against overflow and underflow at
 /// several times the cost; tyre slips and forces are far from either limit.
 #[inline]
-pub(crate) fn norm(x: f64, y: f64) -> f64 {
+pub fn norm(x: f64, y: f64) -> f64 {
     (x * x + y * y).sqrt()
 }

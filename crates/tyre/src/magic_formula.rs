@@ -313,7 +313,8 @@ impl MagicFormula {
         // The curves per unit rho (1 at rho = 0, so no 0/0 at zero slip).
         let (mut gx, mut gy) = ([1.0; N], [1.0; N]);
         for k in 0..N {
-            if rho[k] >= 1e-9 {
+            // A NaN slip goes through the curves too, so it stays NaN in both forces.
+            if rho[k] >= 1e-9 || rho[k].is_nan() {
                 let inv = 1.0 / rho[k];
                 gx[k] = curve(rho[k], cx[k].c, cx[k].e) * inv;
                 gy[k] = curve(rho[k], cy[k].c, cy[k].e) * inv;

@@ -26,6 +26,7 @@ pub use model::{idx, Derived, N_STATES};
 pub use params::*;
 use solver::{DormandPrince, FixedMethod, FixedStep, Integrator, SolverError};
 use tyre::elementary::atan;
+use tyre::norm;
 
 /// Why `advance_to` stopped. The vehicle keeps the last good state and time.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -324,7 +325,7 @@ impl Vehicle {
         o.x = x[idx::X];
         o.y = x[idx::Y];
         o.z = x[idx::Z];
-        o.speed = (self.dx[idx::X] * self.dx[idx::X] + self.dx[idx::Y] * self.dx[idx::Y]).sqrt();
+        o.speed = norm(self.dx[idx::X], self.dx[idx::Y]);
         o.steer_angle = e.delta;
         let kingpin = e.kingpin[0] + e.kingpin[1];
         o.rack_force = -kingpin / self.params.steer.arm_length;
@@ -343,7 +344,7 @@ impl Vehicle {
             o.lift_off[i] = e.fz[i] <= 0.0;
             let cap = e.mu_peak[i] * e.fz[i];
             o.eta[i] = if cap > 0.0 {
-                (e.fx[i] * e.fx[i] + e.fy[i] * e.fy[i]).sqrt() / cap
+                norm(e.fx[i], e.fy[i]) / cap
             } else {
                 0.0
             };

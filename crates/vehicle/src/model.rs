@@ -138,6 +138,10 @@ fn side(i: usize) -> f64 {
     }
 }
 
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
@@ -337,7 +341,7 @@ fn unsprung_inertia(
     q: &mut Wrench,
 ) {
     let m = d.unsprung_mass;
-    let w2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
+    let w2 = dot(om, om);
     for (dir, h) in [tilt.row_x(), tilt.row_y()].into_iter().enumerate() {
         let s1 = d.unsprung_first[dir];
         let s2 = &d.unsprung_second[dir];
@@ -367,19 +371,15 @@ fn unsprung_inertia(
                 }
             }
         }
-        let a = h[0] * wv[0] + h[1] * wv[1] + h[2] * wv[2];
-        let hw = h[0] * om[0] + h[1] * om[1] + h[2] * om[2];
+        let a = dot(h, wv);
+        let hw = dot(h, om);
         let g = [
             hw * om[0] - w2 * h[0],
             hw * om[1] - w2 * h[1],
             hw * om[2] - w2 * h[2],
         ];
-        let lin = m * a + (g[0] * s1[0] + g[1] * s1[1] + g[2] * s1[2]);
-        let sg = [
-            s2[0][0] * g[0] + s2[0][1] * g[1] + s2[0][2] * g[2],
-            s2[1][0] * g[0] + s2[1][1] * g[1] + s2[1][2] * g[2],
-            s2[2][0] * g[0] + s2[2][1] * g[1] + s2[2][2] * g[2],
-        ];
+        let lin = m * a + dot(g, s1);
+        let sg = [dot(s2[0], g), dot(s2[1], g), dot(s2[2], g)];
         let mom = cross([a * s1[0] + sg[0], a * s1[1] + sg[1], a * s1[2] + sg[2]], h);
         for k in 0..3 {
             q.f[k] -= lin * h[k];
@@ -601,8 +601,9 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         w.m[2] += d.sy[i] * jb[0];
     }
     let mut q = wr[0].plus(&wr[1]).plus(&wr[2].plus(&wr[3]));
+    let wv = cross(om, vel);
     let mut mm = [[0.0; 6]; 6];
-    unsprung_inertia(d, &tilt, om, cross(om, vel), &mut mm, &mut q);
+    unsprung_inertia(d, &tilt, om, wv, &mut mm, &mut q);
 
     // Gravity, aerodynamics, gyroscopic terms of the sprung body.
     let m_s = d.m_s;
@@ -634,7 +635,6 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         b.izz * om[2] - b.ixz * om[0],
     ];
     let gyro = cross(om, iw);
-    let wv = cross(om, vel);
     for k in 0..3 {
         body.f[k] -= m_s * wv[k];
         body.m[k] -= gyro[k];
@@ -702,14 +702,15 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
                 // Lateral link (Panhard) force at roll-centre height: tyre forces less the
                 // axle's own lateral inertia (acceleration of its attachment point).
                 let pt = [d.cx[l_], 0.0, d.z_rc[l_]];
-                let alpha_b = [pdot, qdot, rdot];
+                let (tangential, centripetal) =
+                    (cross([pdot, qdot, rdot], pt), cross(om, cross(om, pt)));
                 let acc_pt = [
-                    udot + wv[0] + cross(alpha_b, pt)[0] + cross(om, cross(om, pt))[0],
-                    vdot + wv[1] + cross(alpha_b, pt)[1] + cross(om, cross(om, pt))[1],
-                    wdot + wv[2] + cross(alpha_b, pt)[2] + cross(om, cross(om, pt))[2],
+                    udot + wv[0] + tangential[0] + centripetal[0],
+                    vdot + wv[1] + tangential[1] + centripetal[1],
+                    wdot + wv[2] + tangential[2] + centripetal[2],
                 ];
                 let hy = tilt.row_y();
-                let ay_pt = hy[0] * acc_pt[0] + hy[1] * acc_pt[1] + hy[2] * acc_pt[2];
+                let ay_pt = dot(hy, acc_pt);
                 let fy_tyres = fxy[l_][1] + fxy[r_][1];
                 let f_link = fy_tyres - ma * ay_pt;
                 let re = p.wheel[k].unloaded_radius;
