@@ -61,8 +61,9 @@ fn ensure(buf: &mut Vec<f64>, len: usize) {
     }
 }
 
-/// One substep of a fixed-step method: `(sys, ta, h, x, k, tmp)` finds `k[..n]` holding
-/// `f(ta, x)` and replaces `x` by the state at `ta + h`.
+/// One substep of a fixed-step method: `(sys, ta, tb, x, k, tmp)` finds `k[..n]` holding
+/// `f(ta, x)` and replaces `x` by the state at `tb` (the end stage is evaluated at `tb`
+/// itself, not at `ta + (tb - ta)`).
 type Substep<S> = fn(&mut S, f64, f64, &mut [f64], &mut [f64], &mut [f64]);
 
 /// The fixed-step explicit Runge-Kutta methods.
@@ -100,11 +101,12 @@ impl FixedStep {
     fn rk2<S: OdeSystem>(
         sys: &mut S,
         ta: f64,
-        h: f64,
+        tb: f64,
         x: &mut [f64],
         k: &mut [f64],
         tmp: &mut [f64],
     ) {
+        let h = tb - ta;
         let n = x.len();
         let (k1, k2) = k.split_at_mut(n);
         let c2 = 2.0 / 3.0;
@@ -120,11 +122,12 @@ impl FixedStep {
     fn rk4<S: OdeSystem>(
         sys: &mut S,
         ta: f64,
-        h: f64,
+        tb: f64,
         x: &mut [f64],
         k: &mut [f64],
         tmp: &mut [f64],
     ) {
+        let h = tb - ta;
         let n = x.len();
         let (k1, rest) = k.split_at_mut(n);
         let (k2, rest) = rest.split_at_mut(n);
@@ -140,7 +143,7 @@ impl FixedStep {
         for j in 0..n {
             tmp[j] = x[j] + h * k3[j];
         }
-        sys.rhs(ta + h, tmp, k4);
+        sys.rhs(tb, tmp, k4);
         for j in 0..n {
             x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
         }
@@ -183,7 +186,7 @@ impl Integrator for FixedStep {
                 Some(f) if i == 0 && f.len() == n => k[..n].copy_from_slice(f),
                 _ => sys.rhs(ta, x, &mut k[..n]),
             }
-            substep(sys, ta, tb - ta, x, k, tmp);
+            substep(sys, ta, tb, x, k, tmp);
             if let Err(error) = check(tb, x) {
                 x.copy_from_slice(backup);
                 *t = ta;
