@@ -6,9 +6,8 @@
 //! - `simulation`: the vehicle driven by the built-in manoeuvres, road and speed programs,
 //!   with the stability monitors (no FMI types).
 //! - `units`: unit definitions used by the table.
-//! - `fmi2_exports`: the exported C API, one line per function into the generic layer.
+//! - the exported C API: `fmi2::export!(Chassis)`, every FMI function of the generic layer.
 
-mod fmi2_exports;
 mod model;
 pub mod preset_glue;
 pub mod simulation;
@@ -17,6 +16,8 @@ mod variables;
 pub mod vehicle_file;
 
 pub use model::Chassis;
+
+fmi2::export!(Chassis);
 
 pub const DESCRIPTION: &str =
     "Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units";

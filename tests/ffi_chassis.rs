@@ -8,13 +8,6 @@
 //! as importers do (a '%' passed as format would show); see `c_logger` for the fallback.
 #![cfg(all(target_arch = "x86_64", target_os = "linux"))]
 
-#[cfg(not(chassis_exports))]
-#[test]
-fn exports_are_declared() {
-    panic!("src/lib.rs does not declare `mod fmi2_exports;`: Chassis.fmu exports no FMI function");
-}
-
-#[cfg(chassis_exports)]
 mod exported {
     use chassis::Chassis;
     use fmi2::model::Model;
@@ -25,7 +18,7 @@ mod exported {
     use std::ptr::{null, null_mut};
     use std::sync::Mutex;
 
-    // The exports of the chassis library (src/fmi2_exports.rs).
+    // The exports of the chassis library (`fmi2::export!(Chassis)` in src/lib.rs).
     extern "C" {
         fn fmi2GetVersion() -> *const c_char;
         fn fmi2GetTypesPlatform() -> *const c_char;

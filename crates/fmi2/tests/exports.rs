@@ -1,13 +1,11 @@
-//! The FMU's exports file (src/fmi2_exports.rs of the workspace root) compiled against the
-//! toy model, called through its C symbols: proves the file forwards every function to the
-//! generic layer, whatever model stands behind `crate::Chassis`.
+//! `fmi2::export!` for the toy model, called through its exported functions: proves the
+//! macro forwards every function to the generic layer, whatever model it is given.
 
 mod toy;
 
-use toy::Toy as Chassis;
+use toy::Toy;
 
-#[path = "../../../src/fmi2_exports.rs"]
-mod fmi2_exports;
+fmi2::export!(Toy);
 
 use fmi2::types::*;
 use fmi2_exports as x;
@@ -17,7 +15,7 @@ use toy::{VR_F, VR_LABEL, VR_X};
 
 #[test]
 fn a_whole_run_through_the_exported_symbols() {
-    let guid = CString::new(fmi2::guid::<Chassis>()).unwrap();
+    let guid = CString::new(fmi2::guid::<Toy>()).unwrap();
     // No logger: refused.
     let none = fmi2CallbackFunctions {
         logger: None,
@@ -44,7 +42,7 @@ fn a_whole_run_through_the_exported_symbols() {
         );
     }
     let log = fmi2::log::MemorySink::default();
-    let c = fmi2::api::instantiate_with_sink::<Chassis>(
+    let c = fmi2::api::instantiate_with_sink::<Toy>(
         Some("x"),
         fmi2Type::fmi2CoSimulation,
         Some(guid.to_str().unwrap()),

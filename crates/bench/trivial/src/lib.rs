@@ -1,15 +1,16 @@
 //! Trivial.fmu: the smallest model the generic `fmi2` crate can wrap, `y = u` with one Real
 //! input and one Real output. It exists to measure an importer's own cost per step (the
 //! floor under any FMU) and to show that the FMI layer wraps a second model unchanged.
+//!
+//! It is built from the public `fmi2` API only, in three files: this model, its variable
+//! table (`table.rs`) and the one-line packager (`package.rs`, `fmi2_package::cli`).
 
-// The exported C symbols are the Chassis FMU's own exports file, compiled a second time
-// with `crate::Chassis` naming this model: both FMUs export exactly the same forwarding layer.
-#[path = "../../../../src/fmi2_exports.rs"]
-mod fmi2_exports;
-use Trivial as Chassis;
+mod table;
+
+fmi2::export!(Trivial);
 
 use fmi2::model::{DefaultExperiment, InstantiateContext, Log, Model, StepError};
-use fmi2::variable::{Accessor, Causality, EnumType, Initial, Unit, Variability, Variable};
+use fmi2::variable::{EnumType, Unit, Variable};
 use serde::{Deserialize, Serialize};
 
 /// The model: time, one input, one output.
@@ -20,62 +21,6 @@ pub struct Trivial {
     y: f64,
 }
 
-fn build() -> Vec<Variable<Trivial>> {
-    vec![
-        Variable {
-            vr: 0,
-            name: "time",
-            causality: Causality::Independent,
-            variability: Variability::Continuous,
-            initial: None,
-            unit: None,
-            display_unit: None,
-            min: None,
-            max: None,
-            description: "Simulation time",
-            accessor: Accessor::Real {
-                get: |m| m.time,
-                set: None,
-            },
-        },
-        Variable {
-            vr: 1,
-            name: "u",
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            initial: None,
-            unit: None,
-            display_unit: None,
-            min: None,
-            max: None,
-            description: "Input",
-            accessor: Accessor::Real {
-                get: |m| m.u,
-                set: Some(|m, v| {
-                    m.u = v;
-                    Ok(())
-                }),
-            },
-        },
-        Variable {
-            vr: 2,
-            name: "y",
-            causality: Causality::Output,
-            variability: Variability::Continuous,
-            initial: Some(Initial::Calculated),
-            unit: None,
-            display_unit: None,
-            min: None,
-            max: None,
-            description: "Output, the input at the last communication point",
-            accessor: Accessor::Real {
-                get: |m| m.y,
-                set: None,
-            },
-        },
-    ]
-}
-
 impl Model for Trivial {
     const MODEL_NAME: &'static str = "Trivial";
     const MODEL_IDENTIFIER: &'static str = "Trivial";
@@ -84,7 +29,7 @@ impl Model for Trivial {
     const AUTHOR: &'static str = "Chassis.fmu project";
 
     fn variables() -> Vec<Variable<Self>> {
-        build()
+        table::variables()
     }
 
     fn units() -> &'static [Unit] {

@@ -1,11 +1,12 @@
-//! The exported C signatures match the official FMI 2.0 headers: tests/c/signatures.c
-//! includes fmpy's `fmi2Functions.h`, then the cbindgen header of src/fmi2_exports.rs, and
-//! assigns every export to its `fmi2...TYPE` pointer; gcc -Werror must accept it.
+//! The C signatures of the functions `fmi2::export!` emits match the official FMI 2.0
+//! headers: tests/c/signatures.c includes fmpy's `fmi2Functions.h`, then `fmi2_exports.h`
+//! (cbindgen, from src/exports.rs, the macro's source; see build.rs), and assigns every
+//! export to its `fmi2...TYPE` pointer; gcc -Werror must accept it.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+const CRATE: &str = env!("CARGO_MANIFEST_DIR");
 const HEADER_DIR: &str = env!("OUT_DIR");
 
 /// The folder with fmi2Functions.h: `FMI2_HEADERS`, else fmpy's `c-code` in the project venv.
@@ -13,7 +14,8 @@ fn official_headers() -> PathBuf {
     if let Some(dir) = std::env::var_os("FMI2_HEADERS") {
         return dir.into();
     }
-    let python = Path::new(ROOT).join(".venv/bin/python");
+    // The project's .venv sits at the workspace root, two levels above this crate.
+    let python = Path::new(CRATE).join("../../.venv/bin/python");
     let out = Command::new(&python)
         .args([
             "-c",
@@ -76,14 +78,14 @@ fn exported_signatures_match_the_official_headers() {
         "no fmi2Functions.h in {}",
         headers.display()
     );
-    let object = std::env::temp_dir().join(format!("chassis-signatures-{}.o", std::process::id()));
+    let object = std::env::temp_dir().join(format!("fmi2-signatures-{}.o", std::process::id()));
     let out = Command::new("gcc")
         .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-c"])
         .arg("-I")
         .arg(&headers)
         .arg("-I")
         .arg(HEADER_DIR)
-        .arg(Path::new(ROOT).join("tests/c/signatures.c"))
+        .arg(Path::new(CRATE).join("tests/c/signatures.c"))
         .arg("-o")
         .arg(&object)
         .output()
@@ -98,8 +100,8 @@ fn exported_signatures_match_the_official_headers() {
 
 #[test]
 fn header_declares_exactly_the_co_simulation_functions() {
-    let header = std::fs::read_to_string(Path::new(HEADER_DIR).join("Chassis.h"))
-        .expect("build.rs wrote Chassis.h");
+    let header = std::fs::read_to_string(Path::new(HEADER_DIR).join("fmi2_exports.h"))
+        .expect("build.rs wrote fmi2_exports.h");
     let mut declared: Vec<&str> = header
         .lines()
         .filter_map(|l| l.split_once('(').map(|(head, _)| head))
@@ -111,7 +113,7 @@ fn header_declares_exactly_the_co_simulation_functions() {
     expected.sort_unstable();
     assert_eq!(declared, expected);
     // Every one is checked in the C file too.
-    let c = std::fs::read_to_string(Path::new(ROOT).join("tests/c/signatures.c"))
+    let c = std::fs::read_to_string(Path::new(CRATE).join("tests/c/signatures.c"))
         .expect("tests/c/signatures.c");
     for name in CS_FUNCTIONS {
         assert!(

@@ -1,9 +1,9 @@
-/* Compiled (not run) by tests/c_signatures.rs with -Werror: the generated Chassis.h must
+/* Compiled (not run) by tests/c_signatures.rs with -Werror: the generated fmi2_exports.h must
    agree with the official FMI 2.0 headers. Including both redeclares every function (an
    incompatible redeclaration is an error), and each export is assigned to its official
    function type. */
 #include "fmi2Functions.h"
-#include "Chassis.h"
+#include "fmi2_exports.h"
 
 #define CHECK(name) name##TYPE *const check_##name = name;
 

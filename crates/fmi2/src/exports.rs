@@ -1,12 +1,14 @@
-//! The FMI 2.0 Co-Simulation C symbols of Chassis.fmu, each forwarding to the generic
-//! `fmi2::api` for `crate::Chassis`. The ME-only functions are not exported (CS FMU).
-//! cbindgen reads this file (build.rs) to write `Chassis.h`, which tests/c_signatures.rs
-//! compiles against the official `fmi2Functions.h`.
-#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+//! The FMI 2.0 Co-Simulation C functions, written once for any model `M`: each forwards to
+//! the generic [`crate::api`]. The Model Exchange-only functions are not exported.
+//!
+//! This file is not a module of the crate. It is the single source of two generated files
+//! (build.rs): the body of the [`crate::export!`] macro, where `M` is the model named by
+//! the FMU crate and `crate::` becomes `$crate::`, and the C header `fmi2_exports.h`
+//! (cbindgen), which tests/c_signatures.rs compiles against the official `fmi2Functions.h`.
+//! Write plain Rust here, with no `$`; `M` is a type alias the macro defines.
 
-use crate::Chassis as M;
-use fmi2::api;
-use fmi2::types::{
+use crate::api;
+use crate::types::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer,
     fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
 };
