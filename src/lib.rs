@@ -1,22 +1,23 @@
 //! Chassis.fmu: the vehicle model of the `vehicle` crate behind the generic FMI 2.0
 //! Co-Simulation layer of the `fmi2` crate.
 //!
-//! - `model`: maps FMI calls onto the vehicle (no physics, no C types).
-//! - `variables`: the variable table, the only place an FMI variable is declared.
+//! - `fmu`: maps FMI calls onto the vehicle (no physics, no C types).
+//! - `table`: the variable table, the only place an FMI variable is declared.
+//! - `setup`: preset, vehicle file, inertia estimate and the precedence between them.
 //! - `simulation`: the vehicle driven by the built-in manoeuvres, road and speed programs,
 //!   with the stability monitors (no FMI types).
 //! - `units`: unit definitions used by the table.
 //! - `fmi2_exports`: the exported C API, one line per function into the generic layer.
 
 mod fmi2_exports;
-mod model;
-pub mod preset_glue;
+mod fmu;
+pub mod setup;
 pub mod simulation;
+mod table;
 mod units;
-mod variables;
 pub mod vehicle_file;
 
-pub use model::Chassis;
+pub use fmu::Chassis;
 
 pub const DESCRIPTION: &str =
     "Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units";

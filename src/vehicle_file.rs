@@ -1,7 +1,7 @@
 //! Vehicle files: one flat JSON object whose keys are FMI parameter names, so the variable
 //! table is the schema (docs/parameters.md). Values are numbers (Real, Integer), strings
 //! (Enumeration item names, String) or `true`/`false` (Boolean); keys starting with `$`
-//! are comments. This module only reads and writes that syntax; `preset_glue` gives the
+//! are comments. This module only reads and writes that syntax; `setup` gives the
 //! keys their meaning.
 //!
 //! A small hand-written reader instead of serde_json: the format is a flat object of

@@ -7,7 +7,6 @@
 //! A hash is kept per output variable, so a failure names the variables that moved. Outputs
 //! added after the file was written are not compared; outputs that disappeared are a failure.
 
-#[path = "params_common.rs"]
 mod common;
 
 use common::*;
@@ -54,7 +53,12 @@ fn cases() -> Vec<Case> {
         ("solver.kind", "rk4"),
     ]);
     all.push(c);
-    let mut c = case("sineSweep, linear, dormandPrince", "passengerCar", "sineSweep", 3.0);
+    let mut c = case(
+        "sineSweep, linear, dormandPrince",
+        "passengerCar",
+        "sineSweep",
+        3.0,
+    );
     c.ints.extend([
         ("tyre.front.law", "linear"),
         ("tyre.rear.law", "linear"),
@@ -64,7 +68,10 @@ fn cases() -> Vec<Case> {
     let mut c = case("fishhook, mf61 from .tir", "passengerCar", "fishhook", 5.0);
     c.ints
         .extend([("tyre.front.law", "mf61"), ("tyre.rear.law", "mf61")]);
-    c.strings = vec![("tyre.front.tirFile", tir.clone()), ("tyre.rear.tirFile", tir)];
+    c.strings = vec![
+        ("tyre.front.tirFile", tir.clone()),
+        ("tyre.rear.tirFile", tir),
+    ];
     all.push(c);
     let mut c = case("iso8608 class C road", "passengerCar", "external", 3.0);
     c.ints.push(("road.profile", "iso8608"));
@@ -134,7 +141,14 @@ fn run(c: &Case) -> BTreeMap<String, String> {
                 hash.add(u64::MAX);
             }
         } else {
-            assert_eq!(status, fmi2OK, "{}: step at {}: {}", c.name, k as f64 * h, fmu.errors());
+            assert_eq!(
+                status,
+                fmi2OK,
+                "{}: step at {}: {}",
+                c.name,
+                k as f64 * h,
+                fmu.errors()
+            );
         }
     }
     outputs

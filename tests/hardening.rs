@@ -3,14 +3,14 @@
 //! states held at fmi2FreeInstance. Each case is refused with a message naming the limit
 //! and finishes within a second.
 
-mod params_common;
+mod common;
 
 use chassis::Chassis;
+use common::*;
 use fmi2::api;
 use fmi2::instance::{Core, State};
 use fmi2::types::fmi2Status::*;
 use fmi2::types::*;
-use params_common::*;
 use std::time::{Duration, Instant};
 
 /// CPU time of the calling thread (user + system), from /proc/thread-self/stat.
@@ -116,7 +116,7 @@ fn a_hundred_fifty_thousand_keys_are_checked_in_linear_time_and_logged_briefly()
         .filter(|r| r.status >= fmi2Error)
         .collect();
     // The first 20 problems, one line with the count of the rest, the call's own error.
-    let cap = chassis::preset_glue::MAX_PROBLEM_LINES;
+    let cap = chassis::setup::MAX_PROBLEM_LINES;
     assert_eq!(records.len(), cap + 2, "{:?}", &records[..3]);
     assert!(records[0]
         .message

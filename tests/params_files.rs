@@ -5,10 +5,9 @@
 //! `CHASSIS_WRITE_VEHICLE_FILES=1 cargo test -p chassis --test params_files` rewrites
 //! `resources/vehicles/*.json` and the schema (then run again: the other tests read them).
 
-#[path = "params_common.rs"]
 mod common;
 
-use chassis::preset_glue::preset_file;
+use chassis::setup::preset_file;
 use chassis::vehicle_file::{parse, Value};
 use common::*;
 use fmi2::types::fmi2Status::*;
@@ -43,7 +42,7 @@ fn shipped_vehicle_files_are_the_presets() {
 
 #[test]
 fn shipped_json_schema_is_the_table() {
-    let want = chassis::preset_glue::json_schema();
+    let want = chassis::setup::json_schema();
     assert_generated(
         &resources().join("vehicles").join("vehicle.schema.json"),
         &want,

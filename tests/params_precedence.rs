@@ -2,7 +2,6 @@
 //! set through FMI overrides file, preset and default, whatever the value (its start value
 //! included); in Initialization Mode every value already reads what the model will use.
 
-#[path = "params_common.rs"]
 mod common;
 
 use common::*;

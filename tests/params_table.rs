@@ -3,7 +3,6 @@
 //! holds its start value and every preset's value; calculated parameters are fixed and
 //! calculated.
 
-#[path = "params_common.rs"]
 mod common;
 
 use common::*;

@@ -2,7 +2,6 @@
 //! law with that tyre, from the resources or an absolute path, from a start value or a
 //! vehicle file; a bad file is refused with fmi2Error naming file, line and key.
 
-#[path = "params_common.rs"]
 mod common;
 
 use common::*;

@@ -2,7 +2,6 @@
 //! ends fmi2ExitInitializationMode with fmi2Error and one message naming the parameter,
 //! its value and the rule (`Params::validate`, the estimate and the vehicle file).
 
-#[path = "params_common.rs"]
 mod common;
 
 use common::*;

@@ -4,7 +4,6 @@
 //! region of the fastest mode gives fmi2Warning at initialisation with a stable step, and
 //! no preset at its defaults does.
 
-#[path = "params_common.rs"]
 mod common;
 
 use common::*;

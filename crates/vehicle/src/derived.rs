@@ -3,7 +3,7 @@
 //! stiffness and gradient, ride frequencies. The FMU exposes them as calculated parameters.
 //!
 //! All are for the vehicle at rest on a level road (no aerodynamic lift) and use the same
-//! mass split as the model (`model::initialise`): unsprung masses are point masses at the
+//! mass split as the model (`dynamics::initialise`): unsprung masses are point masses at the
 //! wheel centres, the sprung CG follows from the total CG.
 
 use std::f64::consts::PI;
@@ -17,7 +17,7 @@ use crate::params::{Params, SpringKind, SuspensionKind};
 /// Standard gravity used for "per g" quantities (the FMU's display unit deg/g uses it).
 pub const G_STANDARD: f64 = 9.80665;
 
-/// Mass split and static geometry (the same formulas as `model::initialise`).
+/// Mass split and static geometry (the same formulas as `dynamics::initialise`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct MassSplit {
     /// Sprung mass, kg.

@@ -11,10 +11,10 @@
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod derived;
+pub mod dynamics;
 pub mod elements;
 pub mod estimate;
 pub mod io;
-pub mod model;
 pub mod params;
 pub mod presets;
 pub mod solver;
@@ -22,8 +22,8 @@ pub mod stability;
 
 use serde::{Deserialize, Serialize};
 
+pub use dynamics::{idx, Derived, N_STATES};
 pub use io::{Inputs, Outputs};
-pub use model::{idx, Derived, N_STATES};
 pub use params::*;
 use solver::{DormandPrince, FixedMethod, FixedStep, Integrator, SolverError};
 use tyre::elementary::atan;
@@ -179,8 +179,8 @@ impl Motion {
         Motion {
             t,
             yaw: x[idx::YAW],
-            cg: model::cg_yaw_velocity(x),
-            wheels: model::wheel_vertical_speeds(p, x),
+            cg: dynamics::cg_yaw_velocity(x),
+            wheels: dynamics::wheel_vertical_speeds(p, x),
         }
     }
 }
@@ -199,7 +199,7 @@ pub struct Vehicle {
     initialised: bool,
     solver: Solver,
     #[serde(skip)]
-    eval: model::Eval,
+    eval: dynamics::Eval,
     /// `f(state)` from the last output refresh, with the inputs it was computed with (None
     /// once the state has changed or the vehicle was initialised): the first stage of the
     /// next `advance_to` when the inputs are unchanged, and a refresh that can be skipped.
@@ -223,7 +223,7 @@ impl Vehicle {
             derived: Derived::default(),
             initialised: false,
             solver,
-            eval: model::Eval::default(),
+            eval: dynamics::Eval::default(),
             dx: vec![0.0; N_STATES],
             dx_for: None,
         }
@@ -246,12 +246,12 @@ impl Vehicle {
             return Err(format!("start time {t0} must be finite"));
         }
         let mut x = vec![0.0; N_STATES];
-        self.derived = model::initialise(&self.params, &mut x)?;
-        model::refine_static(&self.params, &mut self.derived, &self.inputs, &mut x)?;
+        self.derived = dynamics::initialise(&self.params, &mut x)?;
+        dynamics::refine_static(&self.params, &mut self.derived, &self.inputs, &mut x)?;
         self.state = x;
         self.time = t0;
         self.dx_for = None;
-        self.eval = model::Eval::default();
+        self.eval = dynamics::Eval::default();
         self.solver = Solver::from_params(&self.params.solver);
         self.initialised = true;
         self.refresh_outputs();
@@ -304,7 +304,7 @@ impl Vehicle {
             let now = Motion::of(p, t, x);
             let dt = now.t - last.t;
             if dt > 0.0 {
-                let a = model::velocity_change(last.cg, last.yaw, now.cg, now.yaw) / dt;
+                let a = dynamics::velocity_change(last.cg, last.yaw, now.cg, now.yaw) / dt;
                 if a > body_limit {
                     return Err(Reject::Body(a));
                 }
@@ -322,7 +322,7 @@ impl Vehicle {
             Some(i) if *i == self.inputs && self.dx.len() == N_STATES => Some(&self.dx[..]),
             _ => None,
         };
-        let mut sys = model::Rhs {
+        let mut sys = dynamics::Rhs {
             p,
             d: &self.derived,
             inp: &self.inputs,
@@ -484,8 +484,8 @@ impl Vehicle {
 
     /// Evaluates the right-hand side `dx = f(x)` with the current inputs.
     pub fn rhs(&self, x: &[f64], dx: &mut [f64]) {
-        let mut e = model::Eval::default();
-        model::eval(&self.params, &self.derived, &self.inputs, x, dx, &mut e);
+        let mut e = dynamics::Eval::default();
+        dynamics::eval(&self.params, &self.derived, &self.inputs, x, dx, &mut e);
     }
 
     /// Recomputes the outputs from the current state and inputs.
@@ -497,7 +497,7 @@ impl Vehicle {
         if self.dx.len() != N_STATES {
             self.dx = vec![0.0; N_STATES];
         }
-        model::eval(
+        dynamics::eval(
             &self.params,
             &self.derived,
             &self.inputs,

@@ -11,8 +11,8 @@
 //! polynomial; a mode is flagged when its growth per step exceeds `1 + 1e-3 |h lambda|`
 //! (so an undamped slow mode, whose growth `(h w)^4 / 8` per step is far below that, is not).
 
+use crate::dynamics::{corner_axle, Derived};
 use crate::elements::{spring_force, stop_force};
-use crate::model::{corner_axle, Derived};
 use crate::params::{Params, SolverKind, SpringKind, SuspensionKind, AXLES};
 use nalgebra::{Complex, DMatrix};
 use tyre::{ForceLaw, TyreInput};

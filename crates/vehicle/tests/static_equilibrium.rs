@@ -144,7 +144,9 @@ fn a_static_load_on_a_stiff_bump_stop_is_balanced() {
     let base = vehicle::presets::Preset::Truck.params();
     let load = {
         let mut x = vec![0.0; vehicle::N_STATES];
-        vehicle::model::initialise(&base, &mut x).unwrap().preload[2]
+        vehicle::dynamics::initialise(&base, &mut x)
+            .unwrap()
+            .preload[2]
     };
     for (frac, stop) in [(0.5, 1e7), (0.95, 1e9), (1.001, 1e9), (1.01, 1e9)] {
         let mut p = base.clone();

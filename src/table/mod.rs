@@ -9,7 +9,7 @@
 //! | range | group |
 //! | --- | --- |
 //! | 0 | time |
-//! | 1-99 | vehicle (50-59: preset, vehicle file, inertia estimate; `preset_glue`) |
+//! | 1-99 | vehicle (50-59: preset, vehicle file, inertia estimate; `setup`) |
 //! | 100-199 | body inertia |
 //! | 200-299 | steering |
 //! | 300-399 | aerodynamics |
@@ -17,7 +17,7 @@
 //! | 1000-1499, 1500-1999 | suspension front, rear |
 //! | 2000-2499, 2500-2999 | tyre and wheel front, rear |
 //! | 3000-3099 | per-wheel parameters |
-//! | 5000-5099 | calculated parameters (`preset_glue`) |
+//! | 5000-5099 | calculated parameters (`setup`) |
 //! | 10000-10999 | inputs |
 //! | 20000-20999 | vehicle outputs |
 //! | 21000-21999 | per-corner outputs |
@@ -28,7 +28,7 @@
 //! positive pitch = nose down, positive yaw and steer = to the left); the vehicle crate
 //! states each quantity's convention where it is defined.
 
-use crate::model::Chassis;
+use crate::fmu::Chassis;
 use fmi2::variable::{Accessor, Causality, EnumType, Initial, Variability, Variable};
 use manoeuvre::{RoadKind, SpeedMode, SteeringKind};
 use tyre::{LawKind, Surface};
@@ -532,7 +532,7 @@ pub static ENUM_TYPES: &[&EnumType] = &[
     &SPEED_MODE,
     &ROAD_PROFILE,
     &MECHANISM,
-    &crate::preset_glue::VEHICLE_PRESET,
+    &crate::setup::VEHICLE_PRESET,
 ];
 
 fn bad_item(ty: &EnumType, v: i32) -> String {
@@ -1054,7 +1054,7 @@ fn build() -> Vec<Variable<M>> {
     t.extend(corner_outputs!(1, "fr", 21100));
     t.extend(corner_outputs!(2, "rl", 21200));
     t.extend(corner_outputs!(3, "rr", 21300));
-    t.extend(crate::preset_glue::rows());
+    t.extend(crate::setup::rows());
     #[cfg(feature = "panic-test")]
     t.push(input(
         90000,

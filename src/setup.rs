@@ -23,8 +23,8 @@ use vehicle::derived::{characteristics, Characteristics};
 use vehicle::presets::Preset;
 use vehicle::Params;
 
-use crate::model::Chassis;
-use crate::variables::{fixed_param, real};
+use crate::fmu::Chassis;
+use crate::table::{fixed_param, real};
 use crate::vehicle_file::{self, Value};
 use std::collections::HashMap;
 

@@ -2,7 +2,7 @@
 //! This file maps FMI calls onto the vehicle; it holds no physics and no C types.
 
 use crate::simulation::Simulation;
-use crate::{units, variables};
+use crate::{table, units};
 use fmi2::finite::first_non_finite;
 use fmi2::model::{
     DefaultExperiment, InstantiateContext, Log, LogLevel, Model, SetRecord, StepError,
@@ -23,7 +23,7 @@ pub struct Chassis {
     /// Solver tolerance requested by the importer (fmi2SetupExperiment), if any.
     pub tolerance: Option<f64>,
     /// Preset, vehicle file, inertia estimate and calculated parameters.
-    pub setup: crate::preset_glue::Setup,
+    pub setup: crate::setup::Setup,
     /// Test-only: a setter that panics, to prove no panic crosses the C boundary.
     #[cfg(feature = "panic-test")]
     pub panic_trigger: f64,
@@ -37,7 +37,7 @@ impl Model for Chassis {
     const AUTHOR: &'static str = "Chassis.fmu developers";
 
     fn variables() -> Vec<Variable<Self>> {
-        variables::variables()
+        table::variables()
     }
 
     fn units() -> &'static [Unit] {
@@ -45,7 +45,7 @@ impl Model for Chassis {
     }
 
     fn enum_types() -> &'static [&'static EnumType] {
-        variables::ENUM_TYPES
+        table::ENUM_TYPES
     }
 
     fn log_categories() -> &'static [(&'static str, &'static str)] {
@@ -70,7 +70,7 @@ impl Model for Chassis {
             resource_dir: ctx.resource_dir.clone(),
             start_time: 0.0,
             tolerance: None,
-            setup: crate::preset_glue::Setup::default(),
+            setup: crate::setup::Setup::default(),
             #[cfg(feature = "panic-test")]
             panic_trigger: 0.0,
         }
@@ -91,17 +91,17 @@ impl Model for Chassis {
     /// `exit_initialization` then has nothing left to do.)
     fn evaluate(&mut self, set: &SetRecord, log: &mut dyn Log) -> Result<(), String> {
         // Preset, vehicle file, FMI-set values, estimate: docs/parameters.md.
-        crate::preset_glue::prepare(self, set, log)?;
+        crate::setup::prepare(self, set, log)?;
         let problems = self.sim.validate();
         if !problems.is_empty() {
-            return crate::preset_glue::fail_with(log, "invalid parameter(s)", problems);
+            return crate::setup::fail_with(log, "invalid parameter(s)", problems);
         }
         self.sim.initialise(self.start_time)?;
         // A fixed step the fastest mode would grow at: fmi2Warning naming a stable step.
         if let Some(advice) = self.sim.vehicle.step_advice() {
             log.log(LogLevel::Warning, "logModel", &advice.to_string());
         }
-        crate::preset_glue::finish(self);
+        crate::setup::finish(self);
         Ok(())
     }
 
