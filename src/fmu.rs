@@ -1,6 +1,8 @@
-//! `Chassis`: the vehicle of the `vehicle` crate as an `fmi2::model::Model`.
+//! `Chassis` (crate::chassis) as an `fmi2::model::Model`: the vehicle of the `vehicle` crate.
 //! This file maps FMI calls onto the vehicle; it holds no physics and no C types.
 
+use crate::chassis::Chassis;
+use crate::setup::{self, Configurable, Setup};
 use crate::simulation::Simulation;
 use crate::{table, units};
 use fmi2::finite::first_non_finite;
@@ -8,26 +10,8 @@ use fmi2::model::{
     DefaultExperiment, InstantiateContext, Log, LogLevel, Model, SetRecord, StepError,
 };
 use fmi2::variable::{EnumType, Unit, Variable};
-use serde::{Deserialize, Serialize};
-use std::path::PathBuf;
+use std::path::Path;
 use vehicle::SimError;
-
-/// The FMU's model: the vehicle with its built-in programs, plus what the FMU adds.
-#[derive(Clone, Serialize, Deserialize)]
-pub struct Chassis {
-    pub sim: Simulation,
-    /// Folder of the FMU's `resources/`, when the importer gave one.
-    pub resource_dir: Option<PathBuf>,
-    /// Start time from fmi2SetupExperiment.
-    pub start_time: f64,
-    /// Solver tolerance requested by the importer (fmi2SetupExperiment), if any.
-    pub tolerance: Option<f64>,
-    /// Preset, vehicle file, inertia estimate and calculated parameters.
-    pub setup: crate::setup::Setup,
-    /// Test-only: a setter that panics, to prove no panic crosses the C boundary.
-    #[cfg(feature = "panic-test")]
-    pub panic_trigger: f64,
-}
 
 impl Model for Chassis {
     const MODEL_NAME: &'static str = "Chassis";
@@ -45,7 +29,7 @@ impl Model for Chassis {
     }
 
     fn enum_types() -> &'static [&'static EnumType] {
-        table::ENUM_TYPES
+        table::enum_types()
     }
 
     fn log_categories() -> &'static [(&'static str, &'static str)] {
@@ -70,7 +54,7 @@ impl Model for Chassis {
             resource_dir: ctx.resource_dir.clone(),
             start_time: 0.0,
             tolerance: None,
-            setup: crate::setup::Setup::default(),
+            setup: Setup::default(),
             #[cfg(feature = "panic-test")]
             panic_trigger: 0.0,
         }
@@ -91,17 +75,17 @@ impl Model for Chassis {
     /// `exit_initialization` then has nothing left to do.)
     fn evaluate(&mut self, set: &SetRecord, log: &mut dyn Log) -> Result<(), String> {
         // Preset, vehicle file, FMI-set values, estimate: docs/parameters.md.
-        crate::setup::prepare(self, set, log)?;
+        setup::prepare(self, &Self::variables(), set, log)?;
         let problems = self.sim.validate();
         if !problems.is_empty() {
-            return crate::setup::fail_with(log, "invalid parameter(s)", problems);
+            return setup::fail_with(log, "invalid parameter(s)", problems);
         }
         self.sim.initialise(self.start_time)?;
         // A fixed step the fastest mode would grow at: fmi2Warning naming a stable step.
         if let Some(advice) = self.sim.vehicle.step_advice() {
             log.log(LogLevel::Warning, "logModel", &advice.to_string());
         }
-        crate::setup::finish(self);
+        setup::finish(self);
         Ok(())
     }
 
@@ -139,6 +123,28 @@ impl Model for Chassis {
         finite("start time", first_non_finite(&self.start_time))?;
         finite("tolerance", first_non_finite(&self.tolerance))?;
         self.sim.check_restored(initialised)
+    }
+}
+
+impl Configurable for Chassis {
+    fn params(&self) -> &vehicle::Params {
+        &self.sim.vehicle.params
+    }
+
+    fn params_mut(&mut self) -> &mut vehicle::Params {
+        &mut self.sim.vehicle.params
+    }
+
+    fn setup(&self) -> &Setup {
+        &self.setup
+    }
+
+    fn setup_mut(&mut self) -> &mut Setup {
+        &mut self.setup
+    }
+
+    fn resource_dir(&self) -> Option<&Path> {
+        self.resource_dir.as_deref()
     }
 }
 

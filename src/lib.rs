@@ -1,6 +1,7 @@
 //! Chassis.fmu: the vehicle model of the `vehicle` crate behind the generic FMI 2.0
 //! Co-Simulation layer of the `fmi2` crate.
 //!
+//! - `chassis`: the model's data, the vehicle with its programs and the FMU's setup.
 //! - `fmu`: maps FMI calls onto the vehicle (no physics, no C types).
 //! - `table`: the variable table, the only place an FMI variable is declared.
 //! - `setup`: preset, vehicle file, inertia estimate and the precedence between them.
@@ -9,6 +10,7 @@
 //! - `units`: unit definitions used by the table.
 //! - `fmi2_exports`: the exported C API, one line per function into the generic layer.
 
+mod chassis;
 mod fmi2_exports;
 mod fmu;
 pub mod setup;
@@ -17,7 +19,7 @@ mod table;
 mod units;
 pub mod vehicle_file;
 
-pub use fmu::Chassis;
+pub use chassis::Chassis;
 
 pub const DESCRIPTION: &str =
     "Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units";

@@ -16,17 +16,25 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi2::model::{Log, LogLevel, Model, SetRecord};
-use fmi2::variable::{Accessor, Causality, EnumType, Initial, Variability, Variable};
+use fmi2::model::{InstantiateContext, Log, LogLevel, Model, SetRecord};
+use fmi2::variable::{Accessor, Causality, EnumType, Value, Variable};
 use serde::{Deserialize, Serialize};
 use vehicle::derived::{characteristics, Characteristics};
 use vehicle::presets::Preset;
 use vehicle::Params;
 
-use crate::fmu::Chassis;
-use crate::table::{fixed_param, real};
-use crate::vehicle_file::{self, Value};
+use crate::vehicle_file::{self, Value as FileValue};
 use std::collections::HashMap;
+
+/// What the precedence needs of a model: a fresh instance (`Model::new`), its table (given
+/// by the caller), its vehicle parameters, its setup and its resources folder.
+pub trait Configurable: Model {
+    fn params(&self) -> &Params;
+    fn params_mut(&mut self) -> &mut Params;
+    fn setup(&self) -> &Setup;
+    fn setup_mut(&mut self) -> &mut Setup;
+    fn resource_dir(&self) -> Option<&Path>;
+}
 
 /// Roof height of the default car, m: 0.55 m CG height / 0.39 (Allen Fig 8).
 const DEFAULT_ROOF_HEIGHT: f64 = 1.41;
@@ -34,13 +42,13 @@ const DEFAULT_ROOF_HEIGHT: f64 = 1.41;
 /// What the FMU adds to the vehicle's parameters: the selectors and the derived values.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Setup {
-    /// [`vehicle.preset`].
+    /// `vehicle.preset`.
     pub preset: Preset,
-    /// [`vehicle.file`]: path of a vehicle file, absolute or relative to the resources.
+    /// `vehicle.file`: path of a vehicle file, absolute or relative to the resources.
     pub file: String,
-    /// [`vehicle.estimateInertia`].
+    /// `vehicle.estimateInertia`.
     pub estimate_inertia: bool,
-    /// [`vehicle.roofHeight`], m.
+    /// `vehicle.roofHeight`, m.
     pub roof_height: f64,
     /// `tyre.front.tirFile`, `tyre.rear.tirFile`: `.tir` property file of the axle's MF 6.1
     /// tyre, absolute or relative to the resources; empty = the built-in passenger-car tyre.
@@ -62,244 +70,26 @@ impl Default for Setup {
     }
 }
 
-pub static VEHICLE_PRESET: EnumType = EnumType {
-    name: "VehiclePreset",
-    description: "Complete vehicle parameter set (docs/parameters.md)",
-    items: &[
-        (
-            1,
-            "passengerCar",
-            "generic passenger car, independent suspension, Magic Formula tyres (the defaults)",
-        ),
-        (2, "smallSuv", "small SUV, Allen 2003 Table 6"),
-        (3, "mediumSuv", "medium SUV, Allen 2003 Table 6"),
-        (
-            4,
-            "truck",
-            "1.25-t light truck, truck paper Table 2, air-sprung rear axle",
-        ),
-        (
-            5,
-            "pickup",
-            "large pick-up truck, Hac 2005, near gross weight with raised load",
-        ),
-    ],
-};
-
-/// A calculated parameter (fixed, computed at initialisation) `m.setup.derived.<path>`.
-macro_rules! calc {
-    ($vr:expr, $name:expr, $unit:expr, $desc:expr, $($f:tt)+) => {
-        real(
-            $vr,
-            $name,
-            Causality::CalculatedParameter,
-            Variability::Fixed,
-            Some(Initial::Calculated),
-            $unit,
-            (None, None),
-            $desc,
-            |m| m.setup.derived.$($f)+,
-            None,
-        )
-    };
-}
-
-macro_rules! axle_rows {
-    ($k:tt, $ax:literal, $b:expr) => {
-        vec![
-            calc!(
-                $b,
-                concat!("axle.", $ax, ".staticLoad"),
-                "N",
-                "Static axle load at rest",
-                axle_load[$k]
-            ),
-            calc!(
-                $b + 1,
-                concat!("axle.", $ax, ".corneringStiffness"),
-                "N/rad",
-                "Axle cornering stiffness, tyre law linearised at the static load",
-                cornering_stiffness[$k]
-            ),
-            calc!(
-                $b + 2,
-                concat!("axle.", $ax, ".rollStiffness"),
-                "N.m/rad",
-                "Suspension roll stiffness (springs and anti-roll bar)",
-                roll_stiffness[$k]
-            ),
-            calc!(
-                $b + 3,
-                concat!("axle.", $ax, ".rideFrequency"),
-                "Hz",
-                "Body bounce natural frequency, spring and tyre in series",
-                ride_frequency[$k]
-            ),
-            calc!(
-                $b + 4,
-                concat!("axle.", $ax, ".rideDamping"),
-                "",
-                "Damping ratio of the body bounce mode",
-                ride_damping[$k]
-            ),
-        ]
-    };
-}
-
-/// The String parameter naming axle `k`'s `.tir` file.
-fn tir_file_row(vr: u32, name: &'static str, k: usize) -> Variable<Chassis> {
-    let (get, set): (
-        fn(&Chassis) -> &str,
-        fn(&mut Chassis, &str) -> Result<(), String>,
-    ) = if k == 0 {
-        (
-            |m| m.setup.tir_file[0].as_str(),
-            |m, v| {
-                m.setup.tir_file[0] = v.to_owned();
-                Ok(())
-            },
-        )
-    } else {
-        (
-            |m| m.setup.tir_file[1].as_str(),
-            |m, v| {
-                m.setup.tir_file[1] = v.to_owned();
-                Ok(())
-            },
-        )
-    };
-    fixed_param(
-        vr,
-        name,
-        "Tyre property file (.tir, MF 5.2/6.1/6.2) of this axle, absolute or relative to the FMU resources, e.g. tyres/passengerCar_mf52.tir; selects the mf61 law; empty = none",
-        Accessor::String { get, set: Some(set) },
-    )
-}
-
-/// The rows this module adds to the variable table.
-pub fn rows() -> Vec<Variable<Chassis>> {
-    let mut t: Vec<Variable<Chassis>> = vec![
-        fixed_param(
-            50,
-            "vehicle.preset",
-            "Vehicle preset the parameters start from (overridden by vehicle.file keys and single parameters)",
-            Accessor::Enumeration {
-                ty: &VEHICLE_PRESET,
-                get: |m| m.setup.preset as i32,
-                set: Some(|m, v| {
-                    m.setup.preset = Preset::from_code(v)
-                        .ok_or_else(|| format!("{v} is not a VehiclePreset"))?;
-                    Ok(())
-                }),
-            },
-        ),
-        fixed_param(
-            51,
-            "vehicle.file",
-            "Vehicle file (JSON, keys are parameter names), absolute or relative to the FMU resources, e.g. vehicles/truck.json; empty = none",
-            Accessor::String {
-                get: |m| m.setup.file.as_str(),
-                set: Some(|m, v| {
-                    m.setup.file = v.to_owned();
-                    Ok(())
-                }),
-            },
-        ),
-        fixed_param(
-            52,
-            "vehicle.estimateInertia",
-            "Estimate CG height (0.39 roof height, Allen Fig 8) and body inertias (Allen eq 18) from wheelbase, track, roof height and mass",
-            Accessor::Boolean {
-                get: |m| m.setup.estimate_inertia,
-                set: Some(|m, v| {
-                    m.setup.estimate_inertia = v;
-                    Ok(())
-                }),
-            },
-        ),
-        real(
-            53,
-            "vehicle.roofHeight",
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
-            "m",
-            (Some(0.3), Some(6.0)),
-            "Roof height above ground, input of the inertia estimate",
-            |m| m.setup.roof_height,
-            Some(|m, v| {
-                m.setup.roof_height = v;
-                Ok(())
-            }),
-        ),
-        tir_file_row(54, "tyre.front.tirFile", 0),
-        tir_file_row(55, "tyre.rear.tirFile", 1),
-        calc!(5000, "vehicle.sprungMass", "kg", "Sprung mass: total less the unsprung masses", split.m_s),
-        calc!(5001, "vehicle.frontWeightShare", "", "Front axle load over the total weight", front_weight_share),
-        calc!(5002, "vehicle.staticStabilityFactor", "", "Static stability factor T/(2 H_cg), mean track (Allen eq 14)", static_stability_factor),
-        calc!(5003, "vehicle.cgToContact", "m", "Distance e from the CG to the tyre contact line, hypot(H_cg, T/2)", cg_to_contact),
-        calc!(5004, "vehicle.rollDivergenceTime", "s", "Roll divergence time constant sqrt(I'_x/(sqrt(2) m g e)) (Allen eq 13)", roll_divergence_time),
-        calc!(5005, "vehicle.understeerGradient", "rad.s2/m", "Understeer gradient from the axle cornering stiffnesses and steer compliance (Allen eqs 9-10)", understeer_gradient),
-        calc!(5006, "vehicle.characteristicSpeed", "m/s", "sqrt(L/|K|): characteristic speed (understeer) or critical speed (oversteer); 0 = neutral", characteristic_speed),
-        calc!(5007, "vehicle.rollGradient", "rad.s2/m", "Steady-state body roll per lateral acceleration, roll axis with tyre compliance", roll_gradient),
-        calc!(5008, "vehicle.frontRollStiffnessShare", "", "Front share of the suspension roll stiffness", front_roll_stiffness_share),
-        calc!(5009, "vehicle.IxxTotal", "kg.m2", "Roll inertia of the whole vehicle about its CG", inertia_total[0]),
-        calc!(5010, "vehicle.IyyTotal", "kg.m2", "Pitch inertia of the whole vehicle about its CG", inertia_total[1]),
-        calc!(5011, "vehicle.IzzTotal", "kg.m2", "Yaw inertia of the whole vehicle about its CG", inertia_total[2]),
-        calc!(5040, "tyre.fl.FzStatic", "N", "Static tyre load at rest", corner_load[0]),
-        calc!(5041, "tyre.fr.FzStatic", "N", "Static tyre load at rest", corner_load[1]),
-        calc!(5042, "tyre.rl.FzStatic", "N", "Static tyre load at rest", corner_load[2]),
-        calc!(5043, "tyre.rr.FzStatic", "N", "Static tyre load at rest", corner_load[3]),
-    ];
-    t.extend(axle_rows!(0, "front", 5020));
-    t.extend(axle_rows!(1, "rear", 5030));
-    t
-}
-
-/// A value read through the table.
-#[derive(Clone, Debug, PartialEq)]
-enum Val {
-    R(f64),
-    I(i32),
-    B(bool),
-    S(String),
-}
-
-fn read(v: &Variable<Chassis>, m: &Chassis) -> Val {
-    match &v.accessor {
-        Accessor::Real { get, .. } => Val::R(get(m)),
-        Accessor::Integer { get, .. } | Accessor::Enumeration { get, .. } => Val::I(get(m)),
-        Accessor::Boolean { get, .. } => Val::B(get(m)),
-        Accessor::String { get, .. } => Val::S(get(m).to_owned()),
-    }
-}
-
-fn write(v: &Variable<Chassis>, m: &mut Chassis, val: &Val) -> Result<(), String> {
-    let missing = || format!("{}: has no setter", v.name);
-    match (&v.accessor, val) {
-        (Accessor::Real { set, .. }, Val::R(x)) => set.ok_or_else(missing)?(m, *x),
-        (Accessor::Integer { set, .. } | Accessor::Enumeration { set, .. }, Val::I(x)) => {
-            set.ok_or_else(missing)?(m, *x)
-        }
-        (Accessor::Boolean { set, .. }, Val::B(x)) => set.ok_or_else(missing)?(m, *x),
-        (Accessor::String { set, .. }, Val::S(x)) => set.ok_or_else(missing)?(m, x),
-        _ => Err(format!("{}: value of the wrong type", v.name)),
-    }
+/// Writes `val` through row `v`; the error names the variable.
+fn write<M>(v: &Variable<M>, m: &mut M, val: &Value) -> Result<(), String> {
+    v.accessor
+        .write(m, val)
+        .map_err(|e| format!("{}: {e}", v.name))
 }
 
 /// Parameters a user or a file can set.
-fn is_settable_parameter(v: &Variable<Chassis>) -> bool {
+pub fn is_settable_parameter<M>(v: &Variable<M>) -> bool {
     v.causality == Causality::Parameter && v.accessor.has_setter()
 }
 
 /// Subsystems whose parameters are vehicle data (a vehicle file may set them); run
 /// settings (solver, initial speed, manoeuvre, road, speed control) are not.
-const VEHICLE_GROUPS: [&str; 9] = [
-    "vehicle.", "body.", "steer.", "aero.", "susp.", "tyre.", "wheel.", "brake.", "contact.",
+const VEHICLE_GROUPS: [&str; 8] = [
+    "vehicle.", "body.", "steer.", "aero.", "susp.", "tyre.", "wheel.", "brake.",
 ];
 
 /// Whether a vehicle file may set parameter `name` (`vehicle.preset` is read apart).
-fn is_file_key(name: &str) -> bool {
+pub fn is_file_key(name: &str) -> bool {
     VEHICLE_GROUPS.iter().any(|g| name.starts_with(g))
         && !matches!(
             name,
@@ -309,7 +99,7 @@ fn is_file_key(name: &str) -> bool {
 
 /// Whether the preset files list parameter `name` (the estimate switch and its input
 /// are not part of a preset).
-fn is_preset_key(name: &str) -> bool {
+pub fn is_preset_key(name: &str) -> bool {
     is_file_key(name)
         && !matches!(
             name,
@@ -320,10 +110,19 @@ fn is_preset_key(name: &str) -> bool {
         )
 }
 
-fn range_text(v: &Variable<Chassis>) -> String {
+fn range_text<M>(v: &Variable<M>) -> String {
     let lo = v.min.map_or("-inf".to_owned(), |x| x.to_string());
     let hi = v.max.map_or("inf".to_owned(), |x| x.to_string());
     format!("[{lo}, {hi}]")
+}
+
+/// The preset names, quoted, as a file gives them.
+fn preset_items() -> String {
+    let items: Vec<String> = Preset::ALL
+        .iter()
+        .map(|p| format!("\"{}\"", p.name()))
+        .collect();
+    items.join(", ")
 }
 
 fn items_text(ty: &EnumType) -> String {
@@ -336,12 +135,12 @@ fn items_text(ty: &EnumType) -> String {
 }
 
 /// Converts a file value for row `v`, checking type and the table's range.
-fn from_file(v: &Variable<Chassis>, value: &Value) -> Result<Val, String> {
+fn from_file<M>(v: &Variable<M>, value: &FileValue) -> Result<Value, String> {
     let in_range = |x: f64| !(v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m));
     match (&v.accessor, value) {
-        (Accessor::Real { .. }, Value::Number(x)) => {
+        (Accessor::Real { .. }, FileValue::Number(x)) => {
             if in_range(*x) {
-                Ok(Val::R(*x))
+                Ok(Value::Real(*x))
             } else {
                 Err(format!(
                     "{x} is outside the allowed range {}",
@@ -350,11 +149,11 @@ fn from_file(v: &Variable<Chassis>, value: &Value) -> Result<Val, String> {
             }
         }
         (Accessor::Real { .. }, _) => Err(format!("{value} is not a number (Real)")),
-        (Accessor::Integer { .. }, Value::Number(x)) => {
+        (Accessor::Integer { .. }, FileValue::Number(x)) => {
             if x.fract() != 0.0 || x.abs() > f64::from(i32::MAX) {
                 Err(format!("{x} is not an integer"))
             } else if in_range(*x) {
-                Ok(Val::I(*x as i32))
+                Ok(Value::Integer(*x as i32))
             } else {
                 Err(format!(
                     "{x} is outside the allowed range {}",
@@ -363,19 +162,19 @@ fn from_file(v: &Variable<Chassis>, value: &Value) -> Result<Val, String> {
             }
         }
         (Accessor::Integer { .. }, _) => Err(format!("{value} is not an integer")),
-        (Accessor::Enumeration { ty, .. }, Value::Str(s)) => ty
+        (Accessor::Enumeration { ty, .. }, FileValue::Str(s)) => ty
             .items
             .iter()
             .find(|(_, n, _)| n == s)
-            .map(|(k, _, _)| Val::I(*k))
+            .map(|(k, _, _)| Value::Integer(*k))
             .ok_or_else(|| format!("\"{s}\" is not one of {}", items_text(ty))),
         (Accessor::Enumeration { ty, .. }, _) => Err(format!(
             "{value} is not one of {} (a string)",
             items_text(ty)
         )),
-        (Accessor::Boolean { .. }, Value::Bool(b)) => Ok(Val::B(*b)),
+        (Accessor::Boolean { .. }, FileValue::Bool(b)) => Ok(Value::Boolean(*b)),
         (Accessor::Boolean { .. }, _) => Err(format!("{value} is not true or false")),
-        (Accessor::String { .. }, Value::Str(s)) => Ok(Val::S(s.clone())),
+        (Accessor::String { .. }, FileValue::Str(s)) => Ok(Value::String(s.clone())),
         (Accessor::String { .. }, _) => Err(format!("{value} is not a string")),
     }
 }
@@ -393,10 +192,10 @@ pub fn resolve(file: &str, resource_dir: Option<&Path>) -> PathBuf {
 /// A parsed vehicle file: its preset key and its other entries, checked against the table.
 struct FileValues {
     preset: Option<Preset>,
-    values: Vec<(usize, Val)>,
+    values: Vec<(usize, Value)>,
 }
 
-fn read_file(table: &[Variable<Chassis>], file: &str, path: &Path) -> Result<FileValues, Problems> {
+fn read_file<M>(table: &[Variable<M>], file: &str, path: &Path) -> Result<FileValues, Problems> {
     let head = format!("vehicle.file \"{file}\" ({})", path.display());
     let text =
         vehicle_file::read_text(path).map_err(|e| Problems::from(vec![format!("{head}: {e}")]))?;
@@ -415,21 +214,17 @@ fn read_file(table: &[Variable<Chassis>], file: &str, path: &Path) -> Result<Fil
         let at = || format!("{head}, line {}, key \"{}\"", e.line, e.key);
         if e.key == "vehicle.preset" {
             match &e.value {
-                Value::Str(s) => match Preset::from_name(s) {
+                FileValue::Str(s) => match Preset::from_name(s) {
                     Some(p) => out.preset = Some(p),
                     None => problems.push_with(|| {
-                        format!(
-                            "{}: \"{s}\" is not one of {}",
-                            at(),
-                            items_text(&VEHICLE_PRESET)
-                        )
+                        format!("{}: \"{s}\" is not one of {}", at(), preset_items())
                     }),
                 },
                 other => problems.push_with(|| {
                     format!(
                         "{}: {other} is not one of {} (a string)",
                         at(),
-                        items_text(&VEHICLE_PRESET)
+                        preset_items()
                     )
                 }),
             }
@@ -524,52 +319,48 @@ impl From<Vec<String>> for Problems {
     }
 }
 
-/// The vehicle parameters inside the FMU's model (the one place that knows the path).
-fn params(m: &Chassis) -> &Params {
-    &m.sim.vehicle.params
-}
-
-fn params_mut(m: &mut Chassis) -> &mut Params {
-    &mut m.sim.vehicle.params
-}
-
 /// A model with every start value.
-fn fresh(m: &Chassis) -> Chassis {
-    Chassis::new(&fmi2::model::InstantiateContext {
+fn fresh<M: Configurable>(m: &M) -> M {
+    M::new(&InstantiateContext {
         instance_name: String::new(),
-        resource_dir: m.resource_dir.clone(),
+        resource_dir: m.resource_dir().map(Path::to_path_buf),
     })
 }
 
-/// Rebuilds the parameters of `m` by the precedence rule of the module doc, `set` being what
-/// the importer set. Inputs and everything outside the parameters stay as they are.
-pub fn prepare(m: &mut Chassis, set: &SetRecord, log: &mut dyn Log) -> Result<(), String> {
-    let table = Chassis::variables();
+/// Rebuilds the parameters of `m` by the precedence rule of the module doc, `table` being
+/// the model's variable table and `set` what the importer set. Inputs and everything outside
+/// the parameters stay as they are.
+pub fn prepare<M: Configurable>(
+    m: &mut M,
+    table: &[Variable<M>],
+    set: &SetRecord,
+    log: &mut dyn Log,
+) -> Result<(), String> {
     let mut work = fresh(m);
     let user: Vec<usize> = (0..table.len())
         .filter(|&k| is_settable_parameter(&table[k]) && set.contains(table[k].vr))
         .collect();
     let user_set = |name: &str| user.iter().any(|&k| table[k].name == name);
 
-    let file = if m.setup.file.is_empty() {
+    let file = if m.setup().file.is_empty() {
         None
     } else {
-        let path = resolve(&m.setup.file, m.resource_dir.as_deref());
-        match read_file(&table, &m.setup.file, &path) {
+        let path = resolve(&m.setup().file, m.resource_dir());
+        match read_file(table, &m.setup().file, &path) {
             Ok(f) => Some(f),
             Err(problems) => return fail(log, problems),
         }
     };
     // Not `m.setup.preset` unless set: an earlier evaluation may have put a file's key there.
     let preset = match &file {
-        _ if user_set("vehicle.preset") => m.setup.preset,
+        _ if user_set("vehicle.preset") => m.setup().preset,
         Some(FileValues {
             preset: Some(p), ..
         }) => *p,
-        _ => work.setup.preset,
+        _ => work.setup().preset,
     };
-    *params_mut(&mut work) = preset.params();
-    work.setup.preset = preset;
+    *work.params_mut() = preset.params();
+    work.setup_mut().preset = preset;
     let mut problems = Vec::new();
     let file_values = file.map(|f| f.values).unwrap_or_default();
     for (row, val) in &file_values {
@@ -578,7 +369,7 @@ pub fn prepare(m: &mut Chassis, set: &SetRecord, log: &mut dyn Log) -> Result<()
         }
     }
     for &row in &user {
-        if let Err(e) = write(&table[row], &mut work, &read(&table[row], m)) {
+        if let Err(e) = write(&table[row], &mut work, &table[row].accessor.read(m)) {
             problems.push(e);
         }
     }
@@ -589,22 +380,23 @@ pub fn prepare(m: &mut Chassis, set: &SetRecord, log: &mut dyn Log) -> Result<()
     // override it).
     let law_chosen = ["tyre.front.law", "tyre.rear.law"]
         .map(|name| user_set(name) || file_values.iter().any(|(row, _)| table[*row].name == name));
-    if let Err(problems) = load_tir_files(&mut work, law_chosen, m.resource_dir.as_deref(), log) {
+    let resource_dir = m.resource_dir().map(Path::to_path_buf);
+    if let Err(problems) = load_tir_files(&mut work, law_chosen, resource_dir.as_deref(), log) {
         return fail(log, problems);
     }
-    if work.setup.estimate_inertia {
+    if work.setup().estimate_inertia {
         let keep = [
             user_set("vehicle.cgHeight"),
             user_set("body.Ixx"),
             user_set("body.Iyy"),
             user_set("body.Izz"),
         ];
-        let roof = work.setup.roof_height;
-        if let Err(e) = vehicle::estimate::apply(params_mut(&mut work), roof, keep) {
+        let roof = work.setup().roof_height;
+        if let Err(e) = vehicle::estimate::apply(work.params_mut(), roof, keep) {
             return fail(log, vec![e]);
         }
     }
-    let source = match &m.setup.file {
+    let source = match &m.setup().file {
         f if f.is_empty() => String::new(),
         f => format!(", vehicle file \"{f}\""),
     };
@@ -615,7 +407,7 @@ pub fn prepare(m: &mut Chassis, set: &SetRecord, log: &mut dyn Log) -> Result<()
             "parameters: preset {}{source}, {} parameter(s) set through FMI{}",
             preset.name(),
             user.len(),
-            if work.setup.estimate_inertia {
+            if work.setup().estimate_inertia {
                 ", inertia estimated (Allen eq 18)"
             } else {
                 ""
@@ -624,28 +416,28 @@ pub fn prepare(m: &mut Chassis, set: &SetRecord, log: &mut dyn Log) -> Result<()
     );
     // Every parameter from `work` (a file may set any of them); inputs stay.
     for v in table.iter().filter(|v| is_settable_parameter(v)) {
-        write(v, m, &read(v, &work))?;
+        write(v, m, &v.accessor.read(&work))?;
     }
-    m.setup = work.setup;
+    *m.setup_mut() = work.setup().clone();
     Ok(())
 }
 
 /// Reads each axle's `.tir` file into its MF 6.1 tyre. Naming a file selects the `mf61`
 /// law; a file named together with another law chosen by the user or the vehicle file
 /// (`law_chosen`) is refused rather than one of the two silently ignored.
-fn load_tir_files(
-    work: &mut Chassis,
+fn load_tir_files<M: Configurable>(
+    work: &mut M,
     law_chosen: [bool; 2],
     resource_dir: Option<&Path>,
     log: &mut dyn Log,
 ) -> Result<(), Vec<String>> {
     let mut problems = Vec::new();
     for (k, axle) in ["front", "rear"].iter().enumerate() {
-        let file = work.setup.tir_file[k].clone();
+        let file = work.setup().tir_file[k].clone();
         if file.is_empty() {
             continue;
         }
-        let law = params(work).tyre[k].law;
+        let law = work.params().tyre[k].law;
         if law_chosen[k] && law != tyre::LawKind::Mf61 {
             problems.push(format!(
                 "tyre.{axle}.tirFile \"{file}\" names a property file but tyre.{axle}.law is {law:?}; set tyre.{axle}.law to mf61 or leave the file empty"
@@ -662,7 +454,7 @@ fn load_tir_files(
                         &format!("tyre.{axle}.tirFile \"{file}\": {w}"),
                     );
                 }
-                let t = &mut params_mut(work).tyre[k];
+                let t = &mut work.params_mut().tyre[k];
                 t.law = tyre::LawKind::Mf61;
                 t.mf61 = f.tyre;
             }
@@ -677,20 +469,20 @@ fn load_tir_files(
 }
 
 /// Refreshes the calculated parameters after a successful initialisation.
-pub fn finish(m: &mut Chassis) {
-    m.setup.derived = characteristics(params(m));
+pub fn finish<M: Configurable>(m: &mut M) {
+    m.setup_mut().derived = characteristics(m.params());
 }
 
 /// The vehicle file of a preset: every vehicle parameter (the keys a file can set) with
 /// the preset's value, after a `$comment` naming it. These are the files shipped in
 /// `resources/vehicles/` (a test keeps them in step).
-pub fn preset_file(preset: Preset) -> String {
-    let table = Chassis::variables();
-    let mut m = Chassis::new(&fmi2::model::InstantiateContext {
+pub fn preset_file<M: Configurable>(preset: Preset) -> String {
+    let table = M::variables();
+    let mut m = M::new(&InstantiateContext {
         instance_name: String::new(),
         resource_dir: None,
     });
-    *params_mut(&mut m) = preset.params();
+    *m.params_mut() = preset.params();
     let mut pairs = vec![(
         "$comment".to_owned(),
         vehicle_file::quote(&format!(
@@ -703,8 +495,8 @@ pub fn preset_file(preset: Preset) -> String {
         .iter()
         .filter(|v| is_settable_parameter(v) && is_preset_key(v.name))
     {
-        let text = match (&v.accessor, read(v, &m)) {
-            (Accessor::Enumeration { ty, .. }, Val::I(k)) => {
+        let text = match (&v.accessor, v.accessor.read(&m)) {
+            (Accessor::Enumeration { ty, .. }, Value::Integer(k)) => {
                 let name = ty
                     .items
                     .iter()
@@ -712,10 +504,10 @@ pub fn preset_file(preset: Preset) -> String {
                     .map_or("?", |(_, n, _)| n);
                 vehicle_file::quote(name)
             }
-            (_, Val::R(x)) => format!("{x}"),
-            (_, Val::I(x)) => format!("{x}"),
-            (_, Val::B(b)) => format!("{b}"),
-            (_, Val::S(s)) => vehicle_file::quote(&s),
+            (_, Value::Real(x)) => format!("{x}"),
+            (_, Value::Integer(x)) => format!("{x}"),
+            (_, Value::Boolean(b)) => format!("{b}"),
+            (_, Value::String(s)) => vehicle_file::quote(&s),
         };
         pairs.push((v.name.to_owned(), text));
     }
@@ -725,8 +517,8 @@ pub fn preset_file(preset: Preset) -> String {
 /// JSON Schema (draft 07) of the vehicle files, from the table: one property per key a
 /// file may set, with its type, range or items, unit and description. Shipped as
 /// `resources/vehicles/vehicle.schema.json` so editors can check files.
-pub fn json_schema() -> String {
-    let table = Chassis::variables();
+pub fn json_schema<M: Model>() -> String {
+    let table = M::variables();
     let q = vehicle_file::quote;
     let enum_of = |ty: &EnumType| {
         let items: Vec<String> = ty.items.iter().map(|(_, n, _)| q(n)).collect();
@@ -735,7 +527,7 @@ pub fn json_schema() -> String {
     let mut props = vec![format!(
         "    {}: {{ {}, \"description\": {} }}",
         q("vehicle.preset"),
-        enum_of(&VEHICLE_PRESET),
+        format!("\"enum\": [{}]", preset_items()),
         q("preset the file builds on (unless vehicle.preset is set through FMI)")
     )];
     for v in table

@@ -9,6 +9,7 @@ mod common;
 
 use chassis::setup::preset_file;
 use chassis::vehicle_file::{parse, Value};
+use chassis::Chassis;
 use common::*;
 use fmi2::types::fmi2Status::*;
 use vehicle::presets::Preset;
@@ -36,20 +37,20 @@ fn assert_generated(path: &std::path::Path, want: &str) {
 #[test]
 fn shipped_vehicle_files_are_the_presets() {
     for p in Preset::ALL {
-        assert_generated(&shipped(p), &preset_file(p));
+        assert_generated(&shipped(p), &preset_file::<Chassis>(p));
     }
 }
 
 #[test]
 fn shipped_json_schema_is_the_table() {
-    let want = chassis::setup::json_schema();
+    let want = chassis::setup::json_schema::<Chassis>();
     assert_generated(
         &resources().join("vehicles").join("vehicle.schema.json"),
         &want,
     );
     // It names every key of the shipped files (fmpy's test validates them with jsonschema).
     for p in Preset::ALL {
-        for e in parse(&preset_file(p)).unwrap() {
+        for e in parse(&preset_file::<Chassis>(p)).unwrap() {
             if !e.key.starts_with('$') {
                 assert!(want.contains(&format!("\"{}\": {{", e.key)), "{}", e.key);
             }

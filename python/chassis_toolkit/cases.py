@@ -119,7 +119,8 @@ class Case:
     def validate(self, fmu: ChassisFMU) -> "Case":
         """Check every field against the FMU before anything runs (the run checks again);
         returns the case. Raises ToolkitError naming the case and the field."""
-        from .simulate import MANOEUVRES, conditions, vehicle_values
+        from .scenario import conditions, vehicle_values
+        from .simulate import MANOEUVRES
         try:
             if self.manoeuvre not in MANOEUVRES:
                 raise ToolkitError(f"unknown manoeuvre '{self.manoeuvre}' (available: {', '.join(MANOEUVRES)})")

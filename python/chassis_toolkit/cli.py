@@ -11,7 +11,8 @@ from . import units
 from .batch_cli import add_commands
 from .fmu import ChassisFMU, ToolkitError
 from .report import plot_bode, plot_run, plot_transmissibility, write_csv, write_json
-from .simulate import MANOEUVRES, iso_class, simulate, vehicle_values
+from .scenario import iso_class, vehicle_values
+from .simulate import MANOEUVRES, simulate
 
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it

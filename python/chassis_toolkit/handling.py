@@ -13,33 +13,9 @@ import math
 import numpy as np
 
 from .fmu import ChassisFMU, ToolkitError, refuse_set_by_analysis
+from .scenario import G, ramp, steer_for_ay, vehicle_values
 
-G = 9.80665
-RAMP_RATE = math.radians(13.5)  # NHTSA slowly increasing steer, steering-wheel deg/s
 STEADY_RATE = math.radians(3.0)  # quasi-steady ramp for the gradients
-
-
-def _ramp(fmu, base, rate=RAMP_RATE, stop=12.0):
-    # The ramp's end angle is where it stands at `stop`: the steer rises over the whole run.
-    start = 1.0
-    sv = {**base, "manoeuvre.kind": fmu.item("manoeuvre.kind", "ramp"), "manoeuvre.rate": rate,
-          "manoeuvre.amplitude": rate * (stop - start), "manoeuvre.startTime": start,
-          "speed.mode": fmu.item("speed.mode", "hold")}
-    return fmu.run(sv, stop, ["steer.appliedSteeringWheelAngle", "body.ay", "body.roll", "body.speed",
-                              "body.yawRate", "body.sideslip"], 0.01)
-
-
-def steer_for_ay(fmu, base, ay):
-    """Steering-wheel angle (rad) at which a slowly increasing steer reaches lateral
-    acceleration `ay` (m/s^2): the reference of the NHTSA fishhook and FMVSS 126 amplitudes."""
-    res = _ramp(fmu, base)
-    a = np.asarray(res["body.ay"])
-    d = np.asarray(res["steer.appliedSteeringWheelAngle"])
-    k = np.nonzero(a >= ay)[0]
-    if len(k) == 0:
-        raise ToolkitError(f"the slowly increasing steer never reached {ay / G:.2f} g (peak {a.max() / G:.2f} g)")
-    i = k[0]
-    return float(d[i - 1] + (d[i] - d[i - 1]) * (ay - a[i - 1]) / (a[i] - a[i - 1]))
 
 
 @dataclass
@@ -65,7 +41,7 @@ def steady_state(fmu, base, fit=(0.05 * G, 0.3 * G)):
     """Understeer and roll gradients from a quasi-steady ramp at the base speed, fitted over
     the linear range `fit` of a_y (m/s^2)."""
     d03 = steer_for_ay(fmu, base, 0.3 * G)
-    res = _ramp(fmu, base, STEADY_RATE, stop=1.0 + 1.3 * abs(d03) / STEADY_RATE + 1.0)
+    res = ramp(fmu, base, STEADY_RATE, stop=1.0 + 1.3 * abs(d03) / STEADY_RATE + 1.0)
     a = np.asarray(res["body.ay"])
     sel = (a >= fit[0]) & (a <= fit[1])
     if sel.sum() < 10:
@@ -138,7 +114,6 @@ def frequency_response(fmu, base, amplitude=math.radians(10.0), f0=0.1, f1=3.0, 
 
 def analyse(fmu=None, vehicle="passengerCar", speed=80 / 3.6, params=None):
     """The `handling` command: (SteadyState, StepResponse, (f, |H|, phase))."""
-    from .simulate import vehicle_values
     fmu = fmu if isinstance(fmu, ChassisFMU) else ChassisFMU(fmu)
     refuse_set_by_analysis(params, ["manoeuvre.", "speed.mode", "vehicle.initialSpeed"],
                            "handling analysis")

@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from .fmu import ChassisFMU, ToolkitError, refuse_set_by_analysis
+from .scenario import iso_class, stop_reason, vehicle_values
 
 # ISO 2631-1:1997 Annex A, weighting W_k (vertical, seated): band limits f1, f2 (Hz),
 # acceleration-velocity transition f3, f4, Q4, upward step f5, Q5, f6, Q6.
@@ -108,14 +109,12 @@ def transmissibility(fmu, base, speed=20.0, amplitude=0.005, freqs=None, progres
 
 def ended(fmu):
     """Why the FMU ended its last run early, in its own words."""
-    from .simulate import stop_reason
     return stop_reason(getattr(fmu, "last_run", None)) or "the FMU discarded the step"
 
 
 def iso_road_comfort(fmu, base, speed=80 / 3.6, road_class="C", duration=20.0, seed=1):
     """(a_w, comfort band) on an ISO 8608 road; (None, why) when the run left the model's
     validity before its end, since a_w over a part of the run would not be the road's."""
-    from .simulate import iso_class
     dt = 1e-3
     sv = {**_base(fmu, base, speed), "road.profile": fmu.item("road.profile", "iso8608"),
           "road.iso.class": iso_class(road_class), "road.iso.seed": seed}
@@ -136,7 +135,6 @@ def check_params(params):
 
 def analyse(fmu=None, vehicle="passengerCar", speed=80 / 3.6, road_class="C", params=None, progress=None):
     """The `ride` command: transmissibility and a_w, both at `speed` (m/s)."""
-    from .simulate import iso_class, vehicle_values
     fmu = fmu if isinstance(fmu, ChassisFMU) else ChassisFMU(fmu)
     iso_class(road_class)
     check_params(params)

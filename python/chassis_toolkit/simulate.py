@@ -6,13 +6,10 @@ monitors, the parameters the FMU ran with and the criteria times are recorded in
 batch runner gets the same summary from the same result."""
 from dataclasses import asdict, dataclass, field
 import math
-import re
-from pathlib import Path
 
 from .fmu import ChassisFMU, ToolkitError, final
+from .scenario import CORNERS, G, check_surface, conditions, steer_for_ay, stop_reason, vehicle_label, vehicle_values
 
-G = 9.80665
-CORNERS = ("fl", "fr", "rl", "rr")
 # Signals recorded for the CSV and the figure.
 RECORD = [
     "steer.appliedSteeringWheelAngle", "body.speed", "body.ax", "body.ay", "body.yawRate", "body.roll",
@@ -36,10 +33,6 @@ RAN_WITH = [
     "manoeuvre.rate", "manoeuvre.dwellTime", "manoeuvre.frequency", "manoeuvre.endTime", "speed.mode",
     "monitor.swd.time1000", "monitor.swd.time1750", "monitor.swd.timeLateralDisplacement",
 ]
-SURFACES = {"dry": "dryAsphalt", "wet": "wetGravel", "ice": "ice",
-            "dryAsphalt": "dryAsphalt", "wetGravel": "wetGravel"}
-ROADS = ("flat", "sine", "iso8608", "bump")
-ISO_CLASSES = "ABCDEFGH"
 # NHTSA fishhook and FMVSS 126: amplitude 6.5 times the steering-wheel angle A for 0.3 g.
 AMPLITUDE_FACTOR = 6.5
 # FMVSS 126 S5.2 (49 CFR 571.126): yaw-rate ratios at 1.0 s and 1.75 s after completion of
@@ -215,95 +208,6 @@ class Summary:
         return asdict(self)
 
 
-def vehicle_values(fmu, vehicle, params=None):
-    """Start values selecting `vehicle`: a preset name or a vehicle file path (as given, if it
-    exists there, or relative to the FMU's resources/ folder, as the FMU resolves it).
-    A `vehicle.file` among `params` is checked the same way."""
-    presets = fmu.items("vehicle.preset")
-    sv = {}
-    if vehicle is None:
-        pass
-    elif vehicle in presets:
-        sv["vehicle.preset"] = presets[vehicle]
-    elif Path(vehicle).suffix == ".json":
-        sv["vehicle.file"] = vehicle
-    else:
-        raise ToolkitError(f"unknown vehicle '{vehicle}': a preset ({', '.join(presets)}) or a .json vehicle file")
-    if params and "vehicle.file" in params:
-        sv["vehicle.file"] = str(params["vehicle.file"])
-    if "vehicle.file" in sv:
-        sv["vehicle.file"] = vehicle_file(fmu, sv["vehicle.file"])
-    return sv
-
-
-def vehicle_file(fmu, name):
-    """The vehicle file `name` as the FMU should get it: an absolute path if it exists as
-    given, else as given if the FMU's resources/ folder has it."""
-    path = Path(name).expanduser()
-    if path.is_file():
-        return str(path.resolve())
-    if not path.is_absolute() and fmu.resource(name):
-        return name
-    shipped = sorted(p.relative_to(fmu.dir / "resources").as_posix() for p in (fmu.dir / "resources").rglob("*.json"))
-    raise ToolkitError(f"vehicle file {name} not found (neither as given nor in the FMU's resources/, which has "
-                       f"{', '.join(shipped)})")
-
-
-def vehicle_label(fmu, vehicle, sv):
-    """What was run: the preset, or the vehicle file (and the preset under it)."""
-    if "vehicle.file" in sv:
-        file = Path(sv["vehicle.file"]).name
-        if "vehicle.preset" in sv:
-            return f"{file} (over preset {fmu.item_name('vehicle.preset', sv['vehicle.preset'])})"
-        return file
-    if "vehicle.preset" in sv:
-        return fmu.item_name("vehicle.preset", sv["vehicle.preset"])
-    return str(vehicle)
-
-
-def conditions(fmu, surface=None, road=None, friction=None):
-    """Start values for the road surface (per-wheel Burckhardt surface), friction scale and profile."""
-    sv = {}
-    if surface is not None:
-        if surface not in SURFACES:
-            raise ToolkitError(f"unknown surface '{surface}' (dry, wet, ice)")
-        for c in CORNERS:
-            sv[f"tyre.{c}.surface"] = fmu.item(f"tyre.{c}.surface", SURFACES[surface])
-    if friction is not None:
-        for c in CORNERS:
-            sv[f"road.{c}.frictionScale"] = float(friction)
-    if road is not None:
-        kind, _, cls = road.partition(":")
-        if kind not in ROADS:
-            raise ToolkitError(f"unknown road '{road}' ({', '.join(ROADS)}; iso8608:C for a class)")
-        sv["road.profile"] = fmu.item("road.profile", kind)
-        if cls:
-            sv["road.iso.class"] = iso_class(cls)
-    return sv
-
-
-def iso_class(text):
-    """ISO 8608 road class letter A-H as the FMU's 1-8."""
-    if len(text) != 1 or text.upper() not in ISO_CLASSES:
-        raise ToolkitError(f"ISO 8608 road class '{text}' is not one of A-H")
-    return ISO_CLASSES.index(text.upper()) + 1
-
-
-def check_surface(fmu, sv, surface):
-    """--surface selects Burckhardt coefficients: refuse it on tyres of another law rather
-    than ignore it."""
-    if surface is None:
-        return
-    laws = fmu.values(sv, ["tyre.front.law", "tyre.rear.law"])
-    names = {k.split(".")[1]: fmu.item_name("tyre.front.law", v) for k, v in laws.items()}
-    other = {axle: law for axle, law in names.items() if law != "burckhardt"}
-    if other:
-        which = ", ".join(f"{axle} {law}" for axle, law in other.items())
-        raise ToolkitError(f"--surface {surface} sets the road surface of Burckhardt tyres; this vehicle's tyres are "
-                           f"{which}, which have no surface: scale the friction with --friction (1 = nominal) or "
-                           f"choose the law with --param tyre.front.law=burckhardt --param tyre.rear.law=burckhardt")
-
-
 def simulate(vehicle="smallSuv", manoeuvre="fishhook", speed=50 * 0.44704, amplitude=None, params=None,
              surface=None, road=None, friction=None, fmu=None, output_interval=1e-2, progress=False,
              stop_time=None, gvwr=None, record=None):
@@ -329,7 +233,6 @@ def simulate(vehicle="smallSuv", manoeuvre="fishhook", speed=50 * 0.44704, ampli
     check_surface(fmu, base, surface)
     reference = None  # steering-wheel angle A for 0.3 g, when it was needed
     if m.kind == "sineWithDwell" or (amplitude is None and "manoeuvre.amplitude" not in params and m.amplitude is None):
-        from .handling import steer_for_ay
         reference = steer_for_ay(fmu, {k: v for k, v in base.items() if not k.startswith("manoeuvre.")}, 0.3 * G)
     if amplitude is None:
         amplitude = m.amplitude if m.amplitude is not None else AMPLITUDE_FACTOR * reference
@@ -367,17 +270,6 @@ def end_row(res, at_end):
     for n, v in at_end.items():
         row[n] = v
     return row
-
-
-def stop_reason(run):
-    """The FMU's reason for ending a run early (from its log), without the call's preamble."""
-    why = run.reason() if run is not None and run.ended_at is not None else None
-    if why:
-        m = re.search(r"discarded at [^:]*: (.*)", why)
-        why = m.group(1) if m else why
-        # Six significant digits are plenty for a reason; the FMU prints every digit.
-        return re.sub(r"-?\d+\.\d{7,}", lambda x: f"{float(x.group()):.6g}", why)
-    return None
 
 
 def summarise(fmu, res, case, reason=None):

@@ -180,17 +180,6 @@ fn range_text(min: Option<f64>, max: Option<f64>) -> String {
 }
 
 impl<M: Model> Instance<M> {
-    /// A new instance; `ctx.instance_name` must be non-empty (checked by the caller).
-    pub fn new(
-        ctx: InstantiateContext,
-        guid: String,
-        sink: Box<dyn LogSink>,
-        logging_on: bool,
-    ) -> Self {
-        let core = Core::fresh(&ctx);
-        Self::from_parts(ctx, guid, core, sink, logging_on)
-    }
-
     /// An instance around an already created model core.
     pub fn from_parts(
         ctx: InstantiateContext,

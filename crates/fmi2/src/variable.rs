@@ -119,7 +119,45 @@ pub struct Unit {
     pub display: &'static [DisplayUnit],
 }
 
+/// A value read from or written to a model through its table, whatever the FMI type
+/// (Enumeration values are their Integer item values).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
 impl<M> Accessor<M> {
+    /// The variable's value in `m`.
+    pub fn read(&self, m: &M) -> Value {
+        match self {
+            Accessor::Real { get, .. } => Value::Real(get(m)),
+            Accessor::Integer { get, .. } | Accessor::Enumeration { get, .. } => {
+                Value::Integer(get(m))
+            }
+            Accessor::Boolean { get, .. } => Value::Boolean(get(m)),
+            Accessor::String { get, .. } => Value::String(get(m).to_owned()),
+        }
+    }
+
+    /// Writes `value` into `m` through the setter, which may refuse it; a variable without
+    /// a setter, or a value of another type, is an error too.
+    pub fn write(&self, m: &mut M, value: &Value) -> Result<(), String> {
+        let missing = || "has no setter".to_owned();
+        match (self, value) {
+            (Accessor::Real { set, .. }, Value::Real(x)) => set.ok_or_else(missing)?(m, *x),
+            (
+                Accessor::Integer { set, .. } | Accessor::Enumeration { set, .. },
+                Value::Integer(x),
+            ) => set.ok_or_else(missing)?(m, *x),
+            (Accessor::Boolean { set, .. }, Value::Boolean(x)) => set.ok_or_else(missing)?(m, *x),
+            (Accessor::String { set, .. }, Value::String(x)) => set.ok_or_else(missing)?(m, x),
+            _ => Err(format!("a {} value of the wrong type", self.type_name())),
+        }
+    }
+
     /// The FMI element name: `Real`, `Integer`, `Boolean`, `String`, `Enumeration`.
     pub fn type_name(&self) -> &'static str {
         match self {

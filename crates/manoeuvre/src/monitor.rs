@@ -22,19 +22,38 @@ pub const LIFT_GAP: f64 = 0.05;
 pub const SPIN_OUT_SIDESLIP: f64 = 20.0 * std::f64::consts::PI / 180.0;
 
 /// Dominant instability mechanism (FMI Enumeration `monitor.mechanism`, 1-based).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum Mechanism {
     #[default]
+    #[strum(message = "no threshold crossed")]
     Stable = 1,
     /// |LTR| passed 0.8 first and never reached 1.
+    #[strum(message = "|LTR| passed 0.8 first, no lift-off")]
     RolloverWarning = 2,
     /// |LTR| passed 0.8 first and reached 1.
+    #[strum(message = "|LTR| passed 0.8 first and reached 1")]
     WheelLiftOff = 3,
     /// eta_max reached 1 first (or without LTR passing 0.8).
+    #[strum(message = "friction utilisation reached 1 first")]
     SideSlip = 4,
     /// Both wheel lift-off and friction saturation happened.
+    #[strum(message = "wheel lift-off and friction saturation both")]
     Combined = 5,
     /// |body slip angle| passed [`SPIN_OUT_SIDESLIP`] before any wheel lift-off.
+    #[strum(message = "|body slip angle| passed 20 deg before any wheel lift-off")]
     SpinOut = 6,
 }
 

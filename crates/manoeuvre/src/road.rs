@@ -7,39 +7,56 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Road profile (FMI Enumeration `road.profile`, 1-based).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum RoadKind {
     /// Flat road plus the per-wheel height inputs.
     #[default]
+    #[strum(message = "flat road")]
     Flat = 1,
     /// Sine in time with separate left and right amplitudes (Hassan: 10 mm left, 20 mm right).
+    #[strum(message = "sine in time, separate left and right amplitudes")]
     Sine = 2,
     /// ISO 8608 random road of a class A-H, from a seed.
+    #[strum(message = "ISO 8608 random road of a class A-H")]
     Iso8608 = 3,
     /// A single cosine bump across the road.
+    #[strum(message = "single cosine bump")]
     Bump = 4,
 }
 
 /// Road-profile parameters.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RoadParams {
-    /// Profile [`road.profile`]. Default Flat.
+    /// Profile `road.profile`. Default Flat.
     pub kind: RoadKind,
-    /// Sine amplitude on the left wheels, m [`road.sine.amplitudeLeft`]. Default 0.01 (Hassan).
+    /// Sine amplitude on the left wheels, m `road.sine.amplitudeLeft`. Default 0.01 (Hassan).
     pub sine_amplitude_left: f64,
-    /// Sine amplitude on the right wheels, m [`road.sine.amplitudeRight`]. Default 0.02 (Hassan).
+    /// Sine amplitude on the right wheels, m `road.sine.amplitudeRight`. Default 0.02 (Hassan).
     pub sine_amplitude_right: f64,
-    /// Sine frequency, Hz [`road.sine.frequency`]. Default 1.5.
+    /// Sine frequency, Hz `road.sine.frequency`. Default 1.5.
     pub sine_frequency: f64,
-    /// ISO 8608 class 1..8 = A..H [`road.iso.class`]. Default 3 (C).
+    /// ISO 8608 class 1..8 = A..H `road.iso.class`. Default 3 (C).
     pub iso_class: i32,
-    /// Random seed of the ISO 8608 road [`road.iso.seed`]. Default 1.
+    /// Random seed of the ISO 8608 road `road.iso.seed`. Default 1.
     pub iso_seed: i32,
-    /// Bump height, m [`road.bump.height`]. Default 0.05.
+    /// Bump height, m `road.bump.height`. Default 0.05.
     pub bump_height: f64,
-    /// Bump length along the road, m [`road.bump.length`]. Default 0.5.
+    /// Bump length along the road, m `road.bump.length`. Default 0.5.
     pub bump_length: f64,
-    /// Distance travelled (by the front axle) at which the bump starts, m [`road.bump.position`].
+    /// Distance travelled (by the front axle) at which the bump starts, m `road.bump.position`.
     /// Default 10.
     pub bump_position: f64,
 }

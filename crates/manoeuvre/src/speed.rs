@@ -4,19 +4,38 @@ use crate::steering::{SteeringKind, SteeringParams};
 use serde::{Deserialize, Serialize};
 
 /// Speed mode (FMI Enumeration `speed.mode`, 1-based).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum SpeedMode {
     /// Torques come from the inputs only.
+    #[strum(message = "torques from the inputs only")]
     External = 1,
     /// PI control of the forward speed at the initial speed, through drive and brake torques.
+    #[strum(message = "PI control at the initial speed")]
     Hold = 2,
     /// Hold the initial speed until the manoeuvre starts, then release the throttle (Allen,
     /// computer simulation section: coast through the manoeuvre).
+    #[strum(message = "hold until the manoeuvre starts, then release the throttle")]
     ReleaseAtStart = 3,
     /// What the built-in steering program's test procedure prescribes
     /// ([`SpeedMode::for_program`]): the default, so a built-in manoeuvre chosen by its
     /// kind alone is driven as its standard drives it.
     #[default]
+    #[strum(
+        message = "as the built-in program's test procedure drives it: fishhook, sineWithDwell and jTurn releaseAtStart (coast through the steering), step, ramp and sineSweep hold, external with no program"
+    )]
     Procedure = 4,
 }
 
@@ -41,18 +60,18 @@ impl SpeedMode {
 /// Speed-controller parameters.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SpeedParams {
-    /// Mode [`speed.mode`]. Default Procedure.
+    /// Mode `speed.mode`. Default Procedure.
     pub mode: SpeedMode,
     /// Proportional gain: commanded longitudinal acceleration per speed error, 1/s
-    /// [`speed.kp`]. Default 2 (error halves in about 0.35 s).
+    /// `speed.kp`. Default 2 (error halves in about 0.35 s).
     pub kp: f64,
-    /// Integral gain, 1/s^2 [`speed.ki`]. Default 0.5 (removes the drag and rolling
+    /// Integral gain, 1/s^2 `speed.ki`. Default 0.5 (removes the drag and rolling
     /// resistance offset within a few seconds, damping ratio about 1.4 with kp).
     pub ki: f64,
     /// Share of the drive force on the front axle, 0 = rear-wheel drive, 1 = front-wheel
-    /// drive [`speed.frontDriveShare`]. Default 0 (rear). Braking is split by axle load share.
+    /// drive `speed.frontDriveShare`. Default 0 (rear). Braking is split by axle load share.
     pub front_drive_share: f64,
-    /// Largest commanded acceleration magnitude, m/s^2 [`speed.maxAcceleration`]. Default 4.
+    /// Largest commanded acceleration magnitude, m/s^2 `speed.maxAcceleration`. Default 4.
     pub max_acceleration: f64,
 }
 

@@ -5,25 +5,47 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Which program drives the steering wheel (FMI Enumeration `manoeuvre.kind`, 1-based).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum SteeringKind {
     /// No built-in signal: only the external steering input.
     #[default]
+    #[strum(message = "none: the steering input only")]
     External = 1,
     /// Ramp at `rate` from `start_time` to `amplitude`, then hold (ISO 7401 step steer).
+    #[strum(message = "ramp at manoeuvre.rate to manoeuvre.amplitude, hold")]
     Step = 2,
     /// Steady ramp `rate (t - start_time)` up to the end angle `amplitude`, then hold
     /// (ISO 4138 slowly increasing steer, steady-state handling).
+    #[strum(
+        message = "steady ramp at manoeuvre.rate to manoeuvre.amplitude, hold (steady-state handling)"
+    )]
     Ramp = 3,
     /// Exponential rise `amplitude (1 - exp(-(t - t0)/tau))` (truck eq 2.18).
+    #[strum(message = "exponential rise with time constant manoeuvre.tau (truck eq 2.18)")]
     JTurn = 4,
     /// NHTSA fishhook (Forkenbrock 2002): to `amplitude` at `rate`, dwell, to `-amplitude`
     /// at `rate`, hold `hold_time`, back to zero at `rate`.
+    #[strum(message = "NHTSA fishhook: +A, dwell, -A, hold, back to zero at manoeuvre.rate")]
     Fishhook = 5,
     /// FMVSS 126 sine with dwell: `frequency` sine, dwell `dwell_time` at the second peak.
+    #[strum(message = "FMVSS 126 sine with dwell at the second peak")]
     SineWithDwell = 6,
     /// Sine sweep with frequency rising linearly from `sweep_start_frequency` to
     /// `sweep_end_frequency` over `sweep_duration`.
+    #[strum(message = "sine with linearly rising frequency")]
     SineSweep = 7,
 }
 
@@ -33,36 +55,36 @@ pub const SETTLE: f64 = 4.0;
 /// Parameters of the steering programs (each program uses the ones it names).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SteeringParams {
-    /// Program [`manoeuvre.kind`]. Default External.
+    /// Program `manoeuvre.kind`. Default External.
     pub kind: SteeringKind,
-    /// Time the program starts, s [`manoeuvre.startTime`]. Default 1.
+    /// Time the program starts, s `manoeuvre.startTime`. Default 1.
     pub start_time: f64,
     /// Steering-wheel amplitude, rad, sign = first direction (positive left)
-    /// [`manoeuvre.amplitude`]. Default 1.745 (100 deg).
+    /// `manoeuvre.amplitude`. Default 1.745 (100 deg).
     pub amplitude: f64,
-    /// Steering-wheel rate of step, ramp and fishhook, rad/s [`manoeuvre.rate`].
+    /// Steering-wheel rate of step, ramp and fishhook, rad/s `manoeuvre.rate`.
     /// Default 12.566 (720 deg/s, NHTSA fishhook).
     pub rate: f64,
-    /// J-turn time constant tau, s (truck eq 2.18) [`manoeuvre.tau`]. Default 0.154: the
+    /// J-turn time constant tau, s (truck eq 2.18) `manoeuvre.tau`. Default 0.154: the
     /// paper does not give it; fitted with the truck preset to its J-turn table
     /// (`tools/fit_truck.py`).
     pub tau: f64,
-    /// Fishhook dwell at the first peak, s [`manoeuvre.dwellTime`]; also the sine-with-dwell
+    /// Fishhook dwell at the first peak, s `manoeuvre.dwellTime`; also the sine-with-dwell
     /// dwell. Default 0.25 (fishhook); FMVSS 126 uses 0.5.
     pub dwell_time: f64,
     /// Fishhook: end the dwell early once |roll rate| falls below this value, rad/s; 0 keeps
-    /// the fixed dwell [`manoeuvre.rollRateThreshold`]. Default 0.
+    /// the fixed dwell `manoeuvre.rollRateThreshold`. Default 0.
     pub roll_rate_threshold: f64,
-    /// Fishhook hold at the second peak before returning to zero, s [`manoeuvre.holdTime`].
+    /// Fishhook hold at the second peak before returning to zero, s `manoeuvre.holdTime`.
     /// Default 3.
     pub hold_time: f64,
-    /// Sine-with-dwell frequency, Hz [`manoeuvre.frequency`]. Default 0.7 (FMVSS 126).
+    /// Sine-with-dwell frequency, Hz `manoeuvre.frequency`. Default 0.7 (FMVSS 126).
     pub frequency: f64,
-    /// Sweep start frequency, Hz [`manoeuvre.sweepStartFrequency`]. Default 0.1.
+    /// Sweep start frequency, Hz `manoeuvre.sweepStartFrequency`. Default 0.1.
     pub sweep_start_frequency: f64,
-    /// Sweep end frequency, Hz [`manoeuvre.sweepEndFrequency`]. Default 3.
+    /// Sweep end frequency, Hz `manoeuvre.sweepEndFrequency`. Default 3.
     pub sweep_end_frequency: f64,
-    /// Sweep duration, s [`manoeuvre.sweepDuration`]. Default 20.
+    /// Sweep duration, s `manoeuvre.sweepDuration`. Default 20.
     pub sweep_duration: f64,
 }
 

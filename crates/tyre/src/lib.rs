@@ -60,14 +60,30 @@ pub use vertical::{RollingResistance, VerticalTyre};
 
 /// Road surface for laws that use one (Burckhardt). Truck paper Table 1; a new surface is a
 /// new variant here and a coefficient set in [`Burckhardt`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum Surface {
     /// Dry asphalt, mu_peak 1.171.
     #[default]
+    #[strum(message = "dry asphalt")]
     DryAsphalt,
     /// Wet gravel, mu_peak 0.380.
+    #[strum(message = "wet gravel")]
     WetGravel,
     /// Ice, mu up to 0.05.
+    #[strum(message = "ice")]
     Ice,
 }
 
@@ -83,9 +99,9 @@ pub struct TyreInput {
     pub alpha: f64,
     /// Inclination (camber) angle to the road normal, rad, positive top of wheel towards +y.
     pub gamma: f64,
-    /// Longitudinal speed of the wheel centre in wheel axes, m/s. The present laws do not use
-    /// it: the low-speed treatment acts on the slips ([`LowSpeed`]); kept for speed-dependent
-    /// friction.
+    /// Longitudinal speed of the wheel centre in wheel axes, m/s: the slip speed of MF 6.1's
+    /// speed-dependent friction (`LMUV`); the other laws do not use it (the low-speed
+    /// treatment acts on the slips, [`LowSpeed`]).
     pub vx: f64,
     /// Friction scale from the road (1 = nominal; negative is taken as 0).
     pub mu_scale: f64,
@@ -145,16 +161,33 @@ pub trait ForceLaw {
 }
 
 /// Which force law an axle uses (FMI Enumeration `tyre.<axle>.law`, 1-based).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum LawKind {
     /// [`MagicFormula`] (Hassan eq 8), the default.
     #[default]
+    #[strum(message = "simple Magic Formula, Hassan eq 8")]
     MagicFormula = 1,
     /// [`Burckhardt`] (truck eqs 2.10-2.14), surface per wheel.
+    #[strum(message = "Burckhardt, truck eqs 2.10-2.14")]
     Burckhardt = 2,
     /// [`Linear`], for bicycle-model checks.
+    #[strum(message = "linear cornering and slip stiffness")]
     Linear = 3,
     /// [`Mf61`], Magic Formula 6.1 from a `.tir` property file (5.2 and 6.2 files by version).
+    #[strum(message = "Magic Formula 6.1 from tyre.<axle>.tirFile (5.2 and 6.2 files by version)")]
     Mf61 = 4,
 }
 

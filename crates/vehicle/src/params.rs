@@ -1,7 +1,7 @@
 //! Parameters: plain structs with `Default` = one complete, plausible mid-size passenger car.
 //!
 //! Every field is meant to become an FMI parameter; the FMI name used in validation messages
-//! is given in brackets, e.g. [`vehicle.mass`]. Axle arrays are `[front, rear]`, corner arrays
+//! is given in brackets, e.g. `vehicle.mass`. Axle arrays are `[front, rear]`, corner arrays
 //! `[fl, fr, rl, rr]`. Values no seed gives are engineering assumptions, marked "assumed".
 
 use serde::{Deserialize, Serialize};
@@ -15,17 +15,17 @@ pub const CORNERS: [&str; 4] = ["fl", "fr", "rl", "rr"];
 /// Whole-vehicle mass and geometry.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct VehicleParams {
-    /// Total mass including unsprung masses, kg [`vehicle.mass`]. Default 1500.
+    /// Total mass including unsprung masses, kg `vehicle.mass`. Default 1500.
     pub mass: f64,
     /// Distance of the total centre of gravity behind the front axle (`a`), m
-    /// [`vehicle.cgToFront`]. Default 1.2.
+    /// `vehicle.cgToFront`. Default 1.2.
     pub cg_to_front: f64,
-    /// Wheelbase `L`, m [`vehicle.wheelbase`]. Default 2.7.
+    /// Wheelbase `L`, m `vehicle.wheelbase`. Default 2.7.
     pub wheelbase: f64,
     /// Height of the total centre of gravity above ground at static ride height, m
-    /// [`vehicle.cgHeight`]. Default 0.55.
+    /// `vehicle.cgHeight`. Default 0.55.
     pub cg_height: f64,
-    /// Gravitational acceleration, m/s^2 [`vehicle.gravity`]. Default 9.81.
+    /// Gravitational acceleration, m/s^2 `vehicle.gravity`. Default 9.81.
     pub gravity: f64,
 }
 
@@ -44,13 +44,13 @@ impl Default for VehicleParams {
 /// Sprung-body inertia about the sprung-mass centre of gravity in body axes (ISO 8855).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BodyParams {
-    /// Roll inertia, kg m^2 [`body.Ixx`]. Default 500.
+    /// Roll inertia, kg m^2 `body.Ixx`. Default 500.
     pub ixx: f64,
-    /// Pitch inertia, kg m^2 [`body.Iyy`]. Default 2000.
+    /// Pitch inertia, kg m^2 `body.Iyy`. Default 2000.
     pub iyy: f64,
-    /// Yaw inertia, kg m^2 [`body.Izz`]. Default 2200.
+    /// Yaw inertia, kg m^2 `body.Izz`. Default 2200.
     pub izz: f64,
-    /// Product of inertia `Ixz = integral of x z dm`, kg m^2 [`body.Ixz`]. Default 0.
+    /// Product of inertia `Ixz = integral of x z dm`, kg m^2 `body.Ixz`. Default 0.
     pub ixz: f64,
 }
 
@@ -66,27 +66,59 @@ impl Default for BodyParams {
 }
 
 /// Suspension architecture of one axle (FMI Enumeration `susp.<axle>.kind`, 1-based).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum SuspensionKind {
     /// One wheel-hop DOF per corner (Hassan eqs 3, 5-7).
     #[default]
+    #[strum(message = "one wheel-hop DOF per corner")]
     Independent = 1,
     /// Rigid axle: axle heave and axle roll (truck eq 2.3).
+    #[strum(message = "rigid axle: axle heave and axle roll")]
     SolidAxle = 2,
 }
 
 /// Spring characteristic (FMI Enumeration `susp.<axle>.spring.kind`, 1-based).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum SpringKind {
     /// `F = F0 + k x`.
     #[default]
+    #[strum(message = "F = F0 + k x")]
     Linear = 1,
     /// `F = F0 + k x_p (exp(x/x_p) - 1)`: stiffness `k` at the static position, rising with
     /// compression and falling in extension (the nonlinearity behind Hac Fig 8).
+    #[strum(message = "stiffness rising with compression")]
     Progressive = 2,
     /// User table (deflection, force), linear interpolation and extrapolation, no preload.
+    #[strum(message = "user table (deflection, force), linear extrapolation")]
     Table = 3,
     /// Air spring, truck eqs 2.5-2.7.
+    #[strum(message = "air spring with pipe air mass (truck eqs 2.5-2.7)")]
     Air = 4,
 }
 
@@ -97,27 +129,27 @@ pub const TABLE_POINTS: usize = 8;
 /// `F = (P - P_a) A_e + C_e x + C_v (x - w_s)`, `M w_s'' = C_v (x - w_s) - K_m |w_s'| w_s'`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AirSpringParams {
-    /// Effective area `A_e`, m^2 [`susp.<axle>.air.area`]. Default 0.025 (truck Table 2).
+    /// Effective area `A_e`, m^2 `susp.<axle>.air.area`. Default 0.025 (truck Table 2).
     pub area: f64,
-    /// Absolute bag pressure at the design ride height `P`, Pa [`susp.<axle>.air.pressure`].
+    /// Absolute bag pressure at the design ride height `P`, Pa `susp.<axle>.air.pressure`.
     /// Default 4.5e5 (truck Table 2); `(P - P_a) A_e` = 8717 N.
     pub pressure: f64,
-    /// Atmospheric pressure `P_a`, Pa [`susp.<axle>.air.atmosphericPressure`]. Default 101325.
+    /// Atmospheric pressure `P_a`, Pa `susp.<axle>.air.atmosphericPressure`. Default 101325.
     pub atmospheric_pressure: f64,
-    /// Elastic stiffness `C_e`, N/m [`susp.<axle>.air.elasticRate`]. Default 30000 (assumed).
+    /// Elastic stiffness `C_e`, N/m `susp.<axle>.air.elasticRate`. Default 30000 (assumed).
     pub elastic_rate: f64,
-    /// Stiffness coupling the bag to the pipe air `C_v`, N/m [`susp.<axle>.air.pipeRate`].
+    /// Stiffness coupling the bag to the pipe air `C_v`, N/m `susp.<axle>.air.pipeRate`.
     /// Default 50000 (assumed).
     pub pipe_rate: f64,
-    /// Equivalent mass of the air in the pipe `M`, kg [`susp.<axle>.air.pipeMass`].
+    /// Equivalent mass of the air in the pipe `M`, kg `susp.<axle>.air.pipeMass`.
     /// Default 12 (assumed; pipe resonance about 10 Hz).
     pub pipe_mass: f64,
     /// Quadratic pipe flow resistance `K_m` (exponent 2), N s^2/m^2
-    /// [`susp.<axle>.air.pipeDamping`]. Default 3000 (assumed).
+    /// `susp.<axle>.air.pipeDamping`. Default 3000 (assumed).
     pub pipe_damping: f64,
     /// Levelling valve: at initialisation the pressure is set so that the static load is
     /// carried at the design height (`true`), or the given pressure is kept and the body
-    /// settles where `C_e x` makes up the difference (`false`) [`susp.<axle>.air.levelling`].
+    /// settles where `C_e x` makes up the difference (`false`) `susp.<axle>.air.levelling`.
     /// Default true.
     pub levelling: bool,
 }
@@ -149,29 +181,29 @@ impl AirSpringParams {
 /// (static) position.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SpringParams {
-    /// Characteristic [`susp.<axle>.spring.kind`]. Default Linear.
+    /// Characteristic `susp.<axle>.spring.kind`. Default Linear.
     pub kind: SpringKind,
     /// Rate at the static position (linear, progressive), N/m; for an independent suspension
-    /// this is the wheel rate [`susp.<axle>.springRate`]. Default 30000 front, 32000 rear.
+    /// this is the wheel rate `susp.<axle>.springRate`. Default 30000 front, 32000 rear.
     pub rate: f64,
-    /// Progression length `x_p` of the progressive spring, m [`susp.<axle>.spring.progression`].
+    /// Progression length `x_p` of the progressive spring, m `susp.<axle>.spring.progression`.
     /// Default 0.08 (assumed).
     pub progression_length: f64,
-    /// Table deflections, m, strictly increasing [`susp.<axle>.spring.tableDeflection[i]`].
+    /// Table deflections, m, strictly increasing `susp.<axle>.spring.tableDeflection[i]`.
     pub table_deflection: [f64; TABLE_POINTS],
-    /// Table forces, N (compression positive) [`susp.<axle>.spring.tableForce[i]`].
+    /// Table forces, N (compression positive) `susp.<axle>.spring.tableForce[i]`.
     pub table_force: [f64; TABLE_POINTS],
-    /// Number of table points used (2..=8) [`susp.<axle>.spring.tablePoints`]. Default 2.
+    /// Number of table points used (2..=8) `susp.<axle>.spring.tablePoints`. Default 2.
     pub table_points: usize,
     /// Air spring data, used when `kind` is Air.
     pub air: AirSpringParams,
-    /// Free compression travel before the bump stop, m [`susp.<axle>.bumpTravel`]. Default 0.08.
+    /// Free compression travel before the bump stop, m `susp.<axle>.bumpTravel`. Default 0.08.
     pub bump_travel: f64,
-    /// Free extension travel before the rebound stop, m [`susp.<axle>.reboundTravel`].
+    /// Free extension travel before the rebound stop, m `susp.<axle>.reboundTravel`.
     /// Default 0.10.
     pub rebound_travel: f64,
     /// Stiffness of bump and rebound stops beyond the free travel (truck eq 2.4 `C_inf`),
-    /// N/m [`susp.<axle>.stopRate`]. Default 5e5.
+    /// N/m `susp.<axle>.stopRate`. Default 5e5.
     pub stop_rate: f64,
 }
 
@@ -201,9 +233,9 @@ impl Default for SpringParams {
 /// Damper per corner (or spring seat): force opposing the deflection rate.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DamperParams {
-    /// Coefficient in bump (compression), N s/m [`susp.<axle>.damperBump`]. Default 2500.
+    /// Coefficient in bump (compression), N s/m `susp.<axle>.damperBump`. Default 2500.
     pub bump: f64,
-    /// Coefficient in rebound (extension), N s/m [`susp.<axle>.damperRebound`]. Default 2500
+    /// Coefficient in rebound (extension), N s/m `susp.<axle>.damperRebound`. Default 2500
     /// (equal to bump = linear damper).
     pub rebound: f64,
 }
@@ -220,21 +252,21 @@ impl Default for DamperParams {
 /// Suspension and axle geometry of one axle.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AxleParams {
-    /// Architecture [`susp.<axle>.kind`]. Default Independent.
+    /// Architecture `susp.<axle>.kind`. Default Independent.
     pub kind: SuspensionKind,
-    /// Track width (contact patch to contact patch), m [`susp.<axle>.track`]. Default 1.55.
+    /// Track width (contact patch to contact patch), m `susp.<axle>.track`. Default 1.55.
     pub track: f64,
     /// Unsprung mass per wheel (independent) or half the axle mass (solid axle), kg
-    /// [`susp.<axle>.unsprungMass`]. Default 40.
+    /// `susp.<axle>.unsprungMass`. Default 40.
     pub unsprung_mass: f64,
-    /// Roll inertia of a solid axle about its centre, kg m^2 [`susp.<axle>.axleRollInertia`].
+    /// Roll inertia of a solid axle about its centre, kg m^2 `susp.<axle>.axleRollInertia`.
     /// Default 40.
     pub axle_roll_inertia: f64,
     /// Lateral distance between the spring seats of a solid axle, m
-    /// [`susp.<axle>.springTrack`]. Default 1.1 (independent: springs act at the wheels).
+    /// `susp.<axle>.springTrack`. Default 1.1 (independent: springs act at the wheels).
     pub spring_track: f64,
     /// Roll-centre height above ground at static ride height, m
-    /// [`susp.<axle>.rollCentreHeight`]. Default 0.05 front, 0.10 rear.
+    /// `susp.<axle>.rollCentreHeight`. Default 0.05 front, 0.10 rear.
     pub roll_centre_height: f64,
     /// Spring.
     pub spring: SpringParams,
@@ -242,14 +274,14 @@ pub struct AxleParams {
     pub damper: DamperParams,
     /// Anti-roll bar stiffness referred to body roll (moment per radian of relative roll of
     /// body and axle, i.e. per `(x_left - x_right)/track`), N m/rad
-    /// [`susp.<axle>.antiRollBar`]. Default 20000 front, 8000 rear.
+    /// `susp.<axle>.antiRollBar`. Default 20000 front, 8000 rear.
     pub anti_roll_bar: f64,
     /// Anti-dive (front) or anti-squat/anti-lift (rear) fraction 0..1 of the longitudinal
-    /// load transfer taken by the links instead of the springs [`susp.<axle>.antiPitch`].
+    /// load transfer taken by the links instead of the springs `susp.<axle>.antiPitch`.
     /// Default 0.
     pub anti_pitch: f64,
     /// Camber change per unit body roll of an independent suspension (1 = wheels stay
-    /// parallel to the body), - [`susp.<axle>.camberRollCoeff`]. Default 0.5 (assumed).
+    /// parallel to the body), - `susp.<axle>.camberRollCoeff`. Default 0.5 (assumed).
     pub camber_roll_coeff: f64,
 }
 
@@ -283,13 +315,13 @@ impl AxleParams {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WheelParams {
     /// Spin inertia `J_w` (wheel, tyre, brake disc, share of driveline), kg m^2
-    /// [`wheel.<axle>.inertia`]. Default 1.0.
+    /// `wheel.<axle>.inertia`. Default 1.0.
     pub inertia: f64,
     /// Effective rolling radius `R_e` for slip and spin (truck eq 2.8 `r_d`), m
-    /// [`wheel.<axle>.rollingRadius`]. Default 0.30.
+    /// `wheel.<axle>.rollingRadius`. Default 0.30.
     pub rolling_radius: f64,
     /// Unloaded tyre radius (wheel-centre height at zero tyre deflection), m
-    /// [`wheel.<axle>.unloadedRadius`]. Default 0.31.
+    /// `wheel.<axle>.unloadedRadius`. Default 0.31.
     pub unloaded_radius: f64,
 }
 
@@ -306,17 +338,17 @@ impl Default for WheelParams {
 /// Steering.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SteerParams {
-    /// Steering ratio steering-wheel angle / road-wheel angle, - [`steer.ratio`]. Default 16.
+    /// Steering ratio steering-wheel angle / road-wheel angle, - `steer.ratio`. Default 16.
     pub ratio: f64,
-    /// Ackermann factor, 0 = parallel, 1 = full Ackermann, - [`steer.ackermann`]. Default 0.5.
+    /// Ackermann factor, 0 = parallel, 1 = full Ackermann, - `steer.ackermann`. Default 0.5.
     pub ackermann: f64,
     /// Lateral-force steer compliance `K_F` per axle (Hac eq 18: `delta = delta_0 - K_F F_y`
-    /// with `F_y` the axle's lateral force), rad/N [`steer.<axle>.compliance`].
+    /// with `F_y` the axle's lateral force), rad/N `steer.<axle>.compliance`.
     /// Default 2e-7 front (0.1 deg per 9 kN), 0 rear.
     pub compliance: [f64; 2],
-    /// Mechanical (caster) trail, m [`steer.mechanicalTrail`]. Default 0.02.
+    /// Mechanical (caster) trail, m `steer.mechanicalTrail`. Default 0.02.
     pub mechanical_trail: f64,
-    /// Steering-arm length turning rack force into kingpin moment, m [`steer.armLength`].
+    /// Steering-arm length turning rack force into kingpin moment, m `steer.armLength`.
     /// Default 0.15.
     pub arm_length: f64,
 }
@@ -336,22 +368,22 @@ impl Default for SteerParams {
 /// Aerodynamics. Forces use the air speed relative to the car in the yaw frame.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AeroParams {
-    /// Air density, kg/m^3 [`aero.airDensity`]. Default 1.2.
+    /// Air density, kg/m^3 `aero.airDensity`. Default 1.2.
     pub air_density: f64,
-    /// Drag coefficient, - [`aero.Cd`]. Default 0.30.
+    /// Drag coefficient, - `aero.Cd`. Default 0.30.
     pub drag_coefficient: f64,
-    /// Frontal area, m^2 [`aero.frontalArea`]. Default 2.2.
+    /// Frontal area, m^2 `aero.frontalArea`. Default 2.2.
     pub frontal_area: f64,
     /// Lift coefficient at the front axle (positive lifts, negative = downforce), -
-    /// [`aero.ClFront`]. Default 0.03.
+    /// `aero.ClFront`. Default 0.03.
     pub lift_front: f64,
-    /// Lift coefficient at the rear axle, - [`aero.ClRear`]. Default 0.05.
+    /// Lift coefficient at the rear axle, - `aero.ClRear`. Default 0.05.
     pub lift_rear: f64,
-    /// Side-force coefficient on the frontal area for cross-flow, - [`aero.Cy`]. Default 1.0.
+    /// Side-force coefficient on the frontal area for cross-flow, - `aero.Cy`. Default 1.0.
     pub side_coefficient: f64,
-    /// Height of the centre of pressure above ground, m [`aero.cpHeight`]. Default 0.5.
+    /// Height of the centre of pressure above ground, m `aero.cpHeight`. Default 0.5.
     pub cp_height: f64,
-    /// Centre of pressure ahead of the total CG, m [`aero.cpForward`]. Default 0.2.
+    /// Centre of pressure ahead of the total CG, m `aero.cpForward`. Default 0.2.
     pub cp_forward: f64,
 }
 
@@ -374,7 +406,7 @@ impl Default for AeroParams {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BrakeParams {
     /// Time constant with which a brake that can hold the wheel stops it, s
-    /// [`brake.holdTimeConstant`]. The brake torque is the one that would bring the
+    /// `brake.holdTimeConstant`. The brake torque is the one that would bring the
     /// wheel to rest in this time, saturated at the commanded torque (regularised Coulomb
     /// friction; holds a stopped wheel exactly, never chatters). Default 0.005.
     pub hold_time_constant: f64,
@@ -389,23 +421,39 @@ impl Default for BrakeParams {
 }
 
 /// Integrator choice (FMI Enumeration `solver.kind`, 1-based).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum SolverKind {
     /// Classical fixed-step Runge-Kutta 4.
+    #[strum(message = "fixed-step Runge-Kutta 4")]
     Rk4 = 1,
     /// Adaptive Dormand-Prince 5(4).
+    #[strum(message = "adaptive Dormand-Prince 5(4)")]
     DormandPrince = 2,
     /// Ralston's fixed-step second-order Runge-Kutta.
     #[default]
+    #[strum(message = "fixed-step Ralston Runge-Kutta 2 (the default)")]
     Rk2 = 3,
 }
 
 /// Integrator settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
-    /// Integrator [`solver.kind`]. Default Rk2 (Ralston's second-order Runge-Kutta).
+    /// Integrator `solver.kind`. Default Rk2 (Ralston's second-order Runge-Kutta).
     pub kind: SolverKind,
-    /// Internal step of the fixed-step integrators, s [`solver.step`]. Default 0.001 with
+    /// Internal step of the fixed-step integrators, s `solver.step`. Default 0.001 with
     /// Rk2: two evaluations per millisecond whatever the communication step (1 ms, a 1 kHz
     /// co-simulation, included), key outputs of severe manoeuvres within 1.3e-5 of a
     /// 0.25 ms RK4 reference for every preset (the convergence criterion is 1e-3), and
@@ -414,11 +462,11 @@ pub struct SolverParams {
     /// same at 10 ms communication steps, is about ten times more accurate and twice as
     /// dear at 1 ms ones. It is also the grid of the built-in manoeuvres and the monitors.
     pub step: f64,
-    /// Relative tolerance of Dormand-Prince, - [`solver.rtol`]. Default 1e-6.
+    /// Relative tolerance of Dormand-Prince, - `solver.rtol`. Default 1e-6.
     pub rtol: f64,
-    /// Absolute tolerance of Dormand-Prince (states in SI units), - [`solver.atol`]. Default 1e-8.
+    /// Absolute tolerance of Dormand-Prince (states in SI units), - `solver.atol`. Default 1e-8.
     pub atol: f64,
-    /// Largest Dormand-Prince step, s [`solver.maxStep`]. Default 0.005.
+    /// Largest Dormand-Prince step, s `solver.maxStep`. Default 0.005.
     pub max_step: f64,
 }
 
@@ -443,7 +491,7 @@ pub struct Params {
     pub susp: [AxleParams; 2],
     /// Tyre per axle [`tyre.front.*`, `tyre.rear.*`] (crate `tyre`).
     pub tyre: [TyreParams; 2],
-    /// Road surface under each wheel for laws that use one [`tyre.<corner>.surface`].
+    /// Road surface under each wheel for laws that use one `tyre.<corner>.surface`.
     pub surface: [Surface; 4],
     /// Wheel per axle [`wheel.front.*`, `wheel.rear.*`].
     pub wheel: [WheelParams; 2],
@@ -451,22 +499,22 @@ pub struct Params {
     pub aero: AeroParams,
     pub brake: BrakeParams,
     pub solver: SolverParams,
-    /// Forward speed at initialisation, m/s [`vehicle.initialSpeed`]. Default 0.
+    /// Forward speed at initialisation, m/s `vehicle.initialSpeed`. Default 0.
     pub initial_speed: f64,
     /// Largest |roll| the model is valid for; beyond it `advance_to` stops with an error,
-    /// rad [`vehicle.rollLimit`]. Default 1.0 (57 deg).
+    /// rad `vehicle.rollLimit`. Default 1.0 (57 deg).
     pub roll_limit: f64,
-    /// Largest |pitch| the model is valid for, rad [`vehicle.pitchLimit`]. Default 0.5
+    /// Largest |pitch| the model is valid for, rad `vehicle.pitchLimit`. Default 0.5
     /// (29 deg: a wheel pair a metre off the ground; the vehicle is going end over end).
     pub pitch_limit: f64,
     /// Largest mean acceleration of the sprung CG over a solver step, m/s^2
-    /// [`vehicle.bodyAccelerationLimit`]. Default 10 g: tyre friction holds a road
+    /// `vehicle.bodyAccelerationLimit`. Default 10 g: tyre friction holds a road
     /// vehicle's body to about 1.5 g horizontally (a few g with racing tyres and downforce),
     /// and the suspension keeps vertical shocks in the body well below; beyond it a force
     /// law is outside its validity or the integration is unstable.
     pub body_acceleration_limit: f64,
     /// Largest mean vertical acceleration of a wheel centre over a solver step, m/s^2
-    /// [`vehicle.wheelAccelerationLimit`]. Default 100 g: a 10 cm road step taken as a
+    /// `vehicle.wheelAccelerationLimit`. Default 100 g: a 10 cm road step taken as a
     /// jump in `road.<corner>.height` gives about 65 g on the default tyre.
     pub wheel_acceleration_limit: f64,
 }

@@ -20,17 +20,38 @@ use serde::{Deserialize, Serialize};
 use tyre::LawKind;
 
 /// The presets, 1-based as the FMI Enumeration.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Default,
+    Serialize,
+    Deserialize,
+    strum::EnumIter,
+    strum::IntoStaticStr,
+    strum::EnumMessage,
+)]
+#[strum(serialize_all = "camelCase")]
 pub enum Preset {
     #[default]
+    #[strum(
+        message = "generic passenger car, independent suspension, Magic Formula tyres (the defaults)"
+    )]
     PassengerCar = 1,
+    #[strum(message = "small SUV, Allen 2003 Table 6")]
     SmallSuv = 2,
+    #[strum(message = "medium SUV, Allen 2003 Table 6")]
     MediumSuv = 3,
+    #[strum(message = "1.25-t light truck, truck paper Table 2, air-sprung rear axle")]
     Truck = 4,
+    #[strum(message = "large pick-up truck, Hac 2005, near gross weight with raised load")]
     Pickup = 5,
 }
 
 impl Preset {
+    /// Every preset in item order (the same as `Preset::iter()`; a test checks).
     pub const ALL: [Preset; 5] = [
         Preset::PassengerCar,
         Preset::SmallSuv,
@@ -41,23 +62,13 @@ impl Preset {
 
     /// The Enumeration item name, also the file stem of the preset's vehicle file.
     pub fn name(self) -> &'static str {
-        match self {
-            Preset::PassengerCar => "passengerCar",
-            Preset::SmallSuv => "smallSuv",
-            Preset::MediumSuv => "mediumSuv",
-            Preset::Truck => "truck",
-            Preset::Pickup => "pickup",
-        }
+        self.into()
     }
 
+    /// One line naming the preset and its source: the FMI item description and the
+    /// comment of the preset's vehicle file.
     pub fn description(self) -> &'static str {
-        match self {
-            Preset::PassengerCar => "generic mid-size passenger car, independent suspension, Magic Formula tyres (the defaults)",
-            Preset::SmallSuv => "small SUV of Allen 2003 Table 6",
-            Preset::MediumSuv => "medium SUV of Allen 2003 Table 6",
-            Preset::Truck => "1.25-t light truck of the truck paper Table 2, air-sprung rear axle",
-            Preset::Pickup => "large pick-up truck of Hac 2005 near gross weight, raised load",
-        }
+        strum::EnumMessage::get_message(&self).unwrap_or_default()
     }
 
     pub fn from_code(v: i32) -> Option<Preset> {

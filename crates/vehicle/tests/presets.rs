@@ -213,3 +213,9 @@ fn every_preset_validates_and_drives_a_step_steer() {
         assert_eq!(Preset::from_code(preset as i32), Some(preset));
     }
 }
+
+#[test]
+fn all_lists_every_preset_in_item_order() {
+    use strum::IntoEnumIterator;
+    assert_eq!(Preset::ALL.to_vec(), Preset::iter().collect::<Vec<_>>());
+}
