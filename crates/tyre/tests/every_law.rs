@@ -1,15 +1,18 @@
 //! Edge cases every law must survive: unloaded, standstill, locked wheel, 90 deg slip angle,
 //! and continuity across zero slip.
 
+use strum::IntoEnumIterator;
 use tyre::{ForceLaw, LawKind, Surface, TyreForces, TyreInput, TyreParams};
 
-const LAWS: [LawKind; 4] = [
-    LawKind::MagicFormula,
-    LawKind::Burckhardt,
-    LawKind::Linear,
-    LawKind::Mf61,
-];
-const SURFACES: [Surface; 3] = [Surface::DryAsphalt, Surface::WetGravel, Surface::Ice];
+/// Every law and every surface, from the enums themselves: a new law is tested here without
+/// an edit.
+fn laws() -> impl Iterator<Item = LawKind> {
+    LawKind::iter()
+}
+
+fn surfaces() -> impl Iterator<Item = Surface> {
+    Surface::iter()
+}
 
 fn eval(law: LawKind, surface: Surface, fz: f64, kappa: f64, alpha: f64, vx: f64) -> TyreForces {
     let params = TyreParams {
@@ -33,8 +36,8 @@ fn finite(f: &TyreForces) -> bool {
 
 #[test]
 fn unloaded_tyre_gives_zero_force_at_any_slip() {
-    for law in LAWS {
-        for surface in SURFACES {
+    for law in laws() {
+        for surface in surfaces() {
             for (kappa, alpha) in [
                 (0.0, 0.0),
                 (-1.0, 0.0),
@@ -60,8 +63,8 @@ fn unloaded_tyre_gives_zero_force_at_any_slip() {
 #[test]
 fn standstill_locked_wheel_and_90_deg_slip_angle_are_finite() {
     let right = std::f64::consts::FRAC_PI_2;
-    for law in LAWS {
-        for surface in SURFACES {
+    for law in laws() {
+        for surface in surfaces() {
             for (kappa, alpha, vx) in [
                 (0.0, 0.0, 0.0),
                 (-1.0, 0.0, 0.0),
@@ -93,8 +96,8 @@ fn standstill_locked_wheel_and_90_deg_slip_angle_are_finite() {
 fn forces_are_continuous_across_zero_slip() {
     // Steps of 1e-9 in slip must move the force by no more than stiffness times the step.
     let h = 1e-9;
-    for law in LAWS {
-        for surface in SURFACES {
+    for law in laws() {
+        for surface in surfaces() {
             for (dk, da) in [(1.0, 0.0), (0.0, 1.0), (0.6, -0.8)] {
                 let zero = eval(law, surface, 4000.0, 0.0, 0.0, 20.0);
                 let plus = eval(law, surface, 4000.0, dk * h, da * h, 20.0);
