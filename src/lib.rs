@@ -1,21 +1,24 @@
 //! Chassis.fmu: the vehicle model of the `vehicle` crate behind the generic FMI 2.0
 //! Co-Simulation layer of the `fmi2` crate.
 //!
-//! - `model`: maps FMI calls onto the vehicle (no physics, no C types).
-//! - `variables`: the variable table, the only place an FMI variable is declared.
+//! - `chassis`: the model's data, the vehicle with its programs and the FMU's setup.
+//! - `fmu`: maps FMI calls onto the vehicle (no physics, no C types).
+//! - `table`: the variable table, the only place an FMI variable is declared.
+//! - `setup`: preset, vehicle file, inertia estimate and the precedence between them.
 //! - `simulation`: the vehicle driven by the built-in manoeuvres, road and speed programs,
 //!   with the stability monitors (no FMI types).
 //! - `units`: unit definitions used by the table.
 //! - the exported C API: `fmi2::export!(Chassis)`, every FMI function of the generic layer.
 
-mod model;
-pub mod preset_glue;
+mod chassis;
+mod fmu;
+pub mod setup;
 pub mod simulation;
+mod table;
 mod units;
-mod variables;
 pub mod vehicle_file;
 
-pub use model::Chassis;
+pub use chassis::Chassis;
 
 fmi2::export!(Chassis);
 

@@ -7,7 +7,6 @@
 //! A hash is kept per output variable, so a failure names the variables that moved. Outputs
 //! added after the file was written are not compared; outputs that disappeared are a failure.
 
-#[path = "params_common.rs"]
 mod common;
 
 use common::*;

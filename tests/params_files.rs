@@ -5,11 +5,11 @@
 //! `CHASSIS_WRITE_VEHICLE_FILES=1 cargo test -p chassis --test params_files` rewrites
 //! `resources/vehicles/*.json` and the schema (then run again: the other tests read them).
 
-#[path = "params_common.rs"]
 mod common;
 
-use chassis::preset_glue::preset_file;
+use chassis::setup::preset_file;
 use chassis::vehicle_file::{parse, Value};
+use chassis::Chassis;
 use common::*;
 use fmi2::types::fmi2Status::*;
 use vehicle::presets::Preset;
@@ -37,20 +37,20 @@ fn assert_generated(path: &std::path::Path, want: &str) {
 #[test]
 fn shipped_vehicle_files_are_the_presets() {
     for p in Preset::ALL {
-        assert_generated(&shipped(p), &preset_file(p));
+        assert_generated(&shipped(p), &preset_file::<Chassis>(p));
     }
 }
 
 #[test]
 fn shipped_json_schema_is_the_table() {
-    let want = chassis::preset_glue::json_schema();
+    let want = chassis::setup::json_schema::<Chassis>();
     assert_generated(
         &resources().join("vehicles").join("vehicle.schema.json"),
         &want,
     );
     // It names every key of the shipped files (fmpy's test validates them with jsonschema).
     for p in Preset::ALL {
-        for e in parse(&preset_file(p)).unwrap() {
+        for e in parse(&preset_file::<Chassis>(p)).unwrap() {
             if !e.key.starts_with('$') {
                 assert!(want.contains(&format!("\"{}\": {{", e.key)), "{}", e.key);
             }

@@ -1,0 +1,355 @@
+//! The variable table: the only place an FMI variable of Chassis.fmu is declared, one file
+//! per subsystem (the enumeration types in `enums.rs`).
+//!
+//! One row per variable: fixed value reference, structured name, unit, range, description
+//! and accessor. The get/set dispatch, the settability rules, `modelDescription.xml`, the
+//! GUID and `docs/variables.md` are all generated from it (crate `fmi2`); start values are
+//! the model's defaults, read through the getters. Value references are grouped by
+//! subsystem and never renumbered:
+//!
+//! | range | group | file |
+//! | --- | --- | --- |
+//! | 0 | time | `mod.rs` |
+//! | 1-99 | vehicle (50-59: preset, vehicle file, inertia estimate, `.tir` files) | `whole_vehicle.rs`, `setup.rs` |
+//! | 100-199 | body inertia | `whole_vehicle.rs` |
+//! | 200-299 | steering | `whole_vehicle.rs` |
+//! | 300-399 | aerodynamics | `whole_vehicle.rs` |
+//! | 400-499 | solver, brake | `whole_vehicle.rs` |
+//! | 500-599 | built-in steering programs | `programs.rs` |
+//! | 600-649 | speed control | `programs.rs` |
+//! | 650-699 | road profiles | `programs.rs` |
+//! | 1000-1499, 1500-1999 | suspension front, rear | `suspension.rs` |
+//! | 2000-2499, 2500-2999 | tyre and wheel front, rear | `tyres.rs` |
+//! | 3000-3099 | per-wheel parameters | `tyres.rs` |
+//! | 5000-5099 | calculated parameters | `setup.rs` |
+//! | 10000-10999 | inputs | `inputs.rs` |
+//! | 20000-20999 | vehicle outputs | `outputs.rs` |
+//! | 21000-21999 | per-corner outputs | `outputs.rs` |
+//! | 22000-22999 | per-axle outputs | `outputs.rs` |
+//! | 23000-23999 | monitors | `monitors.rs` |
+//! | 90000- | test-only variables | `mod.rs` |
+//!
+//! Signs and axes are ISO 8855 (x forward, y left, z up; positive roll = right side down,
+//! positive pitch = nose down, positive yaw and steer = to the left); the vehicle crate
+//! states each quantity's convention where it is defined.
+
+use crate::chassis::Chassis;
+use fmi2::variable::{Accessor, Causality, EnumType, Initial, Variability, Variable};
+
+pub use enums::{code, decode, enum_types, FmiEnum};
+
+type M = Chassis;
+type GetR = fn(&M) -> f64;
+type SetR = fn(&mut M, f64) -> Result<(), String>;
+type GetI = fn(&M) -> i32;
+type SetI = fn(&mut M, i32) -> Result<(), String>;
+
+/// The default display unit of an SI unit, so that importers show degrees, km/h and bar.
+fn display_for(unit: &str) -> Option<&'static str> {
+    match unit {
+        "rad" => Some("deg"),
+        "rad/s" => Some("deg/s"),
+        "m/s" => Some("km/h"),
+        "Pa" => Some("bar"),
+        "rad/N" => Some("deg/kN"),
+        "rad.s2/m" => Some("deg/g"),
+        _ => None,
+    }
+}
+
+fn unit_of(unit: &'static str) -> Option<&'static str> {
+    (!unit.is_empty()).then_some(unit)
+}
+
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn real(
+    vr: u32,
+    name: &'static str,
+    causality: Causality,
+    variability: Variability,
+    initial: Option<Initial>,
+    unit: &'static str,
+    range: (Option<f64>, Option<f64>),
+    description: &'static str,
+    get: GetR,
+    set: Option<SetR>,
+) -> Variable<M> {
+    Variable {
+        vr,
+        name,
+        causality,
+        variability,
+        initial,
+        unit: unit_of(unit),
+        display_unit: display_for(unit),
+        min: range.0,
+        max: range.1,
+        description,
+        accessor: Accessor::Real { get, set },
+    }
+}
+
+/// A fixed Real parameter with a range.
+#[allow(clippy::too_many_arguments)]
+fn par(
+    vr: u32,
+    name: &'static str,
+    unit: &'static str,
+    min: f64,
+    max: f64,
+    description: &'static str,
+    get: GetR,
+    set: SetR,
+) -> Variable<M> {
+    real(
+        vr,
+        name,
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(Initial::Exact),
+        unit,
+        (Some(min), Some(max)),
+        description,
+        get,
+        Some(set),
+    )
+}
+
+/// A continuous Real input with a range.
+#[allow(clippy::too_many_arguments)]
+fn input(
+    vr: u32,
+    name: &'static str,
+    unit: &'static str,
+    min: f64,
+    max: f64,
+    description: &'static str,
+    get: GetR,
+    set: SetR,
+) -> Variable<M> {
+    real(
+        vr,
+        name,
+        Causality::Input,
+        Variability::Continuous,
+        None,
+        unit,
+        (Some(min), Some(max)),
+        description,
+        get,
+        Some(set),
+    )
+}
+
+/// A continuous Real output.
+fn out(
+    vr: u32,
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    get: GetR,
+) -> Variable<M> {
+    real(
+        vr,
+        name,
+        Causality::Output,
+        Variability::Continuous,
+        Some(Initial::Calculated),
+        unit,
+        (None, None),
+        description,
+        get,
+        None,
+    )
+}
+
+/// A fixed parameter without unit or range (Enumeration, String, Boolean).
+pub(crate) fn fixed_param(
+    vr: u32,
+    name: &'static str,
+    description: &'static str,
+    accessor: Accessor<M>,
+) -> Variable<M> {
+    Variable {
+        vr,
+        name,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        description,
+        accessor,
+    }
+}
+
+fn enum_par(
+    vr: u32,
+    name: &'static str,
+    ty: &'static EnumType,
+    description: &'static str,
+    get: GetI,
+    set: SetI,
+) -> Variable<M> {
+    fixed_param(
+        vr,
+        name,
+        description,
+        Accessor::Enumeration {
+            ty,
+            get,
+            set: Some(set),
+        },
+    )
+}
+
+/// Reads and writes a vehicle parameter `m.sim.vehicle.params.<path>`.
+macro_rules! p {
+    ($vr:expr, $name:expr, $unit:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
+        par($vr, $name, $unit, $min, $max, $desc, |m| m.sim.vehicle.params.$($f)+, |m, v| {
+            m.sim.vehicle.params.$($f)+ = v;
+            Ok(())
+        })
+    };
+}
+
+/// A vehicle input `m.sim.external.<path>`.
+macro_rules! i {
+    ($vr:expr, $name:expr, $unit:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
+        input($vr, $name, $unit, $min, $max, $desc, |m| m.sim.external.$($f)+, |m, v| {
+            m.sim.external.$($f)+ = v;
+            Ok(())
+        })
+    };
+}
+
+/// A vehicle output `m.sim.vehicle.out.<path>`.
+macro_rules! o {
+    ($vr:expr, $name:expr, $unit:expr, $desc:expr, $($f:tt)+) => {
+        out($vr, $name, $unit, $desc, |m| m.sim.vehicle.out.$($f)+)
+    };
+}
+
+/// An Enumeration parameter backed by a Rust enum of a physics crate (`enums::FmiEnum`).
+macro_rules! e {
+    ($vr:expr, $name:expr, $ty:ty, $desc:expr, $($f:tt)+) => {
+        enum_par($vr, $name, <$ty>::enum_type(), $desc, |m| code(m.sim.vehicle.params.$($f)+), |m, v| {
+            m.sim.vehicle.params.$($f)+ = decode(v)?;
+            Ok(())
+        })
+    };
+}
+
+/// A parameter of the built-in programs `m.sim.program_params.<path>`.
+macro_rules! pp {
+    ($vr:expr, $name:expr, $unit:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
+        par($vr, $name, $unit, $min, $max, $desc, |m| m.sim.program_params.$($f)+, |m, v| {
+            m.sim.program_params.$($f)+ = v;
+            Ok(())
+        })
+    };
+}
+
+/// An Integer parameter of the built-in programs.
+macro_rules! ipp {
+    ($vr:expr, $name:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            unit: None,
+            display_unit: None,
+            min: Some($min as f64),
+            max: Some($max as f64),
+            description: $desc,
+            accessor: Accessor::Integer {
+                get: |m| m.sim.program_params.$($f)+,
+                set: Some(|m, v| {
+                    m.sim.program_params.$($f)+ = v;
+                    Ok(())
+                }),
+            },
+        }
+    };
+}
+
+/// A monitor output `m.sim.program.monitors.<path>`.
+macro_rules! mon {
+    ($vr:expr, $name:expr, $unit:expr, $desc:expr, $($f:tt)+) => {
+        out($vr, $name, $unit, $desc, |m| m.sim.program.monitors.$($f)+)
+    };
+}
+
+mod enums;
+mod inputs;
+mod monitors;
+mod outputs;
+mod programs;
+mod setup;
+mod suspension;
+mod tyres;
+mod whole_vehicle;
+
+/// The table (each FMU instance builds its own copy; see `fmi2::model::Model::variables`).
+pub fn variables() -> Vec<Variable<M>> {
+    let mut t = vec![real(
+        0,
+        "time",
+        Causality::Independent,
+        Variability::Continuous,
+        None,
+        "s",
+        (None, None),
+        "Simulation time",
+        |m| m.sim.time(),
+        None,
+    )];
+    // In the order of the model description before the table was split by subsystem (the
+    // order of the XML, and of the columns of the toolkit's results).
+    t.extend(whole_vehicle::rows());
+    t.extend(programs::rows());
+    t.extend(inputs::vehicle_rows());
+    t.extend(outputs::vehicle_rows());
+    t.extend(monitors::rows());
+    t.extend(outputs::axle_rows());
+    t.extend(monitors::peak_and_event_rows());
+    t.extend(suspension::rows());
+    t.extend(tyres::rows());
+    t.extend(inputs::corner_rows());
+    t.extend(outputs::corner_rows());
+    t.extend(setup::rows());
+    #[cfg(feature = "panic-test")]
+    t.push(input(
+        90000,
+        "test.panic",
+        "",
+        -1.0,
+        1.0,
+        "Test only: setting it panics inside the FMU",
+        |m| m.panic_trigger,
+        |_, v| panic!("test.panic set to {v}: injected panic"),
+    ));
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every declared unit is used by a row (an unused unit is dead text in the XML).
+    #[test]
+    fn every_unit_is_used() {
+        let table = variables();
+        for u in crate::units::UNITS {
+            assert!(
+                table.iter().any(|v| v.unit == Some(u.name)),
+                "unit {} is declared but no variable uses it",
+                u.name
+            );
+        }
+    }
+}
