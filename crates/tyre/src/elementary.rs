@@ -1,4 +1,4 @@
-//! `atan` and `sin` for the force laws' hot path: inlined, branch-light and about half the
+//! `atan`, `sin` and `cos` for the force laws' hot path: inlined, branch-light and about half the
 //! instructions of the C library's (which also saves and restores the floating-point
 //! environment on every call), accurate to about one unit in the last place, and exactly
 //! odd, so that mirror-image manoeuvres stay bit-exact mirror images. Being inlined, the
@@ -100,6 +100,48 @@ pub fn sin(x: f64) -> f64 {
     (y + y * z * sin_poly(z)).copysign(x)
 }
 
+/// `cos(x) = 1 + z C(z)`, `z = x^2`, on `|x| <= pi/4`: the Taylor coefficients
+/// `(-1)^k / (2k)!`, k = 1..8 (the first term left out is below 3e-18).
+const COS_C: [f64; 8] = [
+    -0.5,
+    0.041666666666666664,
+    -0.001388888888888889,
+    2.48015873015873e-05,
+    -2.755731922398589e-07,
+    2.08767569878681e-09,
+    -1.1470745597729725e-11,
+    4.779477332387385e-14,
+];
+
+/// Cosine for `|x| <= pi` (the Magic Formula's combined-slip weights `cos(C atan(..))`); the
+/// standard library's beyond. Up to pi/4 a polynomial (so `cos(0)` is exactly 1, as the
+/// weights' normalisation at zero shift needs); above it `sin(pi/2 - |x|)`, where
+/// `pi/2 - |x|` is exact (Sterbenz). Exactly even.
+#[inline(always)]
+pub fn cos(x: f64) -> f64 {
+    let a = x.abs();
+    if a <= PI_4.0 {
+        let c = &COS_C;
+        let z = a * a;
+        let z2 = z * z;
+        let z4 = z2 * z2;
+        let q0 = (c[0] + c[1] * z) + (c[2] + c[3] * z) * z2;
+        let q1 = (c[4] + c[5] * z) + (c[6] + c[7] * z) * z2;
+        1.0 + z * (q0 + q1 * z4)
+    } else if a <= PI.0 {
+        sin((PI_2.0 - a) + PI_2.1)
+    } else {
+        x.cos()
+    }
+}
+
+/// `cos(atan(x)) = 1 / sqrt(1 + x^2)`, the identity in place of two library calls (the
+/// Magic Formula's slope factors `B cos(atan(R x))`, MF 6.1 4.E54, 4.E62, 4.E67, 4.E48).
+#[inline(always)]
+pub fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -163,5 +205,43 @@ mod tests {
         assert!(worst <= 2.0, "{worst}");
         assert!(sin(f64::NAN).is_nan());
         assert!(sin(f64::INFINITY).is_nan());
+    }
+    #[test]
+    fn cos_matches_the_library_within_two_ulp_and_is_even() {
+        let mut worst: f64 = 0.0;
+        for x in samples() {
+            let (a, b) = (cos(x), x.cos());
+            if x.abs() <= PI.0 {
+                // Near the zero at pi/2 both are accurate in absolute terms.
+                let scale = b.abs().max(if (x.abs() - PI_2.0).abs() < 0.5 {
+                    1.0
+                } else {
+                    0.0
+                });
+                worst = worst.max(ulps(a, b, scale));
+            } else {
+                assert_eq!(a, b);
+            }
+            assert_eq!(cos(-x).to_bits(), a.to_bits(), "even at {x}");
+        }
+        println!("cos: worst {worst} ulp against the C library");
+        assert!(worst <= 2.0, "{worst}");
+        assert_eq!(cos(0.0), 1.0);
+        assert!(cos(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn cos_atan_matches_the_library_composition() {
+        // Where the composition is itself accurate (|x| <= 1: cos(atan x) >= 0.7; beyond,
+        // atan's rounding near pi/2 costs the composition relative accuracy, not the identity).
+        let mut worst: f64 = 0.0;
+        for x in samples().into_iter().filter(|x| x.abs() <= 1.0) {
+            let (a, b) = (cos_atan(x), x.atan().cos());
+            worst = worst.max(ulps(a, b, b.abs()));
+        }
+        println!("cos(atan): worst {worst} ulp against the C library's composition");
+        assert!(worst <= 3.0, "{worst}");
+        assert_eq!(cos_atan(0.0), 1.0);
+        assert_eq!(cos_atan(f64::INFINITY), 0.0);
     }
 }

@@ -13,6 +13,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::elementary::{atan, cos, cos_atan, sin};
 use crate::magic_formula::ellipse_radius;
 use crate::{norm, ForceLaw, TyreForces, TyreInput};
 
@@ -422,7 +423,7 @@ impl Mf61 {
         } else {
             (c.INFLPRES - c.NOMPRES) / c.NOMPRES
         };
-        let g = if self.v52() { g_file } else { g_file.sin() }; // 4.E4
+        let g = if self.v52() { g_file } else { sin(g_file) }; // 4.E4
         let scale = mu_scale.max(0.0);
         // 4.E7 (speed decay of friction, V_0 = LONGVL) and 4.E8.
         let decay = 1.0 + c.LMUV * vs / c.LONGVL.max(EPS);
@@ -450,8 +451,7 @@ impl Mf61 {
             * fz0p
             * (1.0 + c.PPY1 * dpi)
             * (1.0 - c.PKY3 * g.abs())
-            * (c.PKY4 * (fz / ((c.PKY2 + c.PKY5 * g * g) * (1.0 + c.PPY2 * dpi) * fz0p)).atan())
-                .sin()
+            * sin(c.PKY4 * atan(fz / ((c.PKY2 + c.PKY5 * g * g) * (1.0 + c.PPY2 * dpi) * fz0p)))
             * c.LKY;
         let cy = c.PCY1 * c.LCY; // 4.E21
         let dy = muy * fz; // 4.E22
@@ -547,21 +547,20 @@ impl Mf61 {
         let (fy0, shy, svy) = fy0_and;
 
         // Combined slip, 4.E50-4.E67.
-        let bxa = ((c.RBX1 + c.RBX3 * g * g) * (c.RBX2 * kappa).atan().cos() * c.LXAL).max(0.0);
+        let bxa = ((c.RBX1 + c.RBX3 * g * g) * cos_atan(c.RBX2 * kappa) * c.LXAL).max(0.0);
         let cxa = c.RCX1;
         let exa = (c.REX1 + c.REX2 * s.dfz).min(1.0);
         let shxa = c.RHX1;
         let gxa = cos_magic(bxa, cxa, exa, ta + shxa) / cos_magic(bxa, cxa, exa, shxa);
         let fx = gxa * fx0;
 
-        let byk =
-            ((c.RBY1 + c.RBY4 * g * g) * (c.RBY2 * (ta - c.RBY3)).atan().cos() * c.LYKA).max(0.0);
+        let byk = ((c.RBY1 + c.RBY4 * g * g) * cos_atan(c.RBY2 * (ta - c.RBY3)) * c.LYKA).max(0.0);
         let cyk = c.RCY1;
         let eyk = (c.REY1 + c.REY2 * s.dfz).min(1.0);
         let shyk = c.RHY1 + c.RHY2 * s.dfz;
         let gyk = cos_magic(byk, cyk, eyk, kappa + shyk) / cos_magic(byk, cyk, eyk, shyk);
-        let dvyk = s.muy * fz * (c.RVY1 + c.RVY2 * s.dfz + c.RVY3 * g) * (c.RVY4 * ta).atan().cos();
-        let svyk = dvyk * (c.RVY5 * (c.RVY6 * kappa).atan()).sin() * c.LVYKA;
+        let dvyk = s.muy * fz * (c.RVY1 + c.RVY2 * s.dfz + c.RVY3 * g) * cos_atan(c.RVY4 * ta);
+        let svyk = dvyk * sin(c.RVY5 * atan(c.RVY6 * kappa)) * c.LVYKA;
         let fy = gyk * fy0 + svyk;
 
         // Aligning moment, 4.E31-4.E49 and 4.E71-4.E78.
@@ -602,10 +601,10 @@ impl Mf61 {
         let at_eq = norm(at, kk).copysign(at);
         let ar_eq = norm(ar, kk).copysign(ar);
         let et = ((c.QEZ1 + c.QEZ2 * s.dfz + c.QEZ3 * s.dfz * s.dfz)
-            * (1.0 + (c.QEZ4 + c.QEZ5 * g) * std::f64::consts::FRAC_2_PI * (bt * ct * at).atan()))
+            * (1.0 + (c.QEZ4 + c.QEZ5 * g) * std::f64::consts::FRAC_2_PI * atan(bt * ct * at)))
         .min(1.0);
         let t = dt * cos_magic(bt, ct, et, at_eq) * cos_a;
-        let mzr = dr * (br * ar_eq).atan().cos();
+        let mzr = dr * cos_atan(br * ar_eq);
         let ssz = r0 * (c.SSZ1 + c.SSZ2 * fy / s.fz0p + (c.SSZ3 + c.SSZ4 * s.dfz) * g) * c.LS;
         let mz = -t * (fy - svyk) + mzr + ssz * fx;
 
@@ -667,7 +666,7 @@ impl Mf61 {
         let sk = fz * (c.PTX1 + c.PTX2 * dfz) * (-c.PTX3 * dfz).exp() * r0 / c.FNOMIN * c.LSGKP;
         let pty2 = if c.PTY2.abs() > EPS { c.PTY2 } else { EPS };
         let sa = c.PTY1
-            * (2.0 * (fz / (pty2 * fz0p)).atan()).sin()
+            * sin(2.0 * atan(fz / (pty2 * fz0p)))
             * (1.0 - c.PKY3 * gamma.abs())
             * r0
             * c.LFZO
@@ -716,18 +715,19 @@ impl Mf61 {
     }
 }
 
-/// `D sin(C atan(B x - E (B x - atan(B x))))`, the Magic Formula (4.E17).
-#[inline]
+/// `D sin(C atan(B x - E (B x - atan(B x))))`, the Magic Formula (4.E17), on the crate's
+/// inlined `sin` and `atan` ([`crate::elementary`]; within 2 ulp of the C library's).
+#[inline(always)]
 fn magic(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
-    d * (c * (bx - e * (bx - bx.atan())).atan()).sin()
+    d * sin(c * atan(bx - e * (bx - atan(bx))))
 }
 
 /// `cos(C atan(B x - E (B x - atan(B x))))`, the weighting functions' shape (4.E54, 4.E62).
-#[inline]
+#[inline(always)]
 fn cos_magic(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
-    (c * (bx - e * (bx - bx.atan())).atan()).cos()
+    cos(c * atan(bx - e * (bx - atan(bx))))
 }
 
 /// Sign with `sgn(0) = 1`, as the curvature factors' asymmetry terms use it.
