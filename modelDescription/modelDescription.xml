@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{a062c65c-12d5-99e6-793c-99967b8b11d1}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{b43f69a3-9a3f-6a93-90c9-fa35e27624e3}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Chassis" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -2111,6 +2111,46 @@
     <ScalarVariable name="axle.rear.rideDamping" valueReference="5034" description="Damping ratio of the body bounce mode" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
+    <!-- 482 -->
+    <ScalarVariable name="tyreRig.Fz" valueReference="6400" description="Tyre rig: vertical load on the front axle&apos;s tyre (no vehicle involved)" causality="input" variability="continuous">
+      <Real unit="N" min="0" max="100000" start="4000"/>
+    </ScalarVariable>
+    <!-- 483 -->
+    <ScalarVariable name="tyreRig.slipRatio" valueReference="6401" description="Tyre rig: slip ratio, positive driving" causality="input" variability="continuous">
+      <Real min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- 484 -->
+    <ScalarVariable name="tyreRig.slipAngle" valueReference="6402" description="Tyre rig: slip angle, positive gives positive Fy" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1.5" max="1.5" start="0"/>
+    </ScalarVariable>
+    <!-- 485 -->
+    <ScalarVariable name="tyreRig.camber" valueReference="6403" description="Tyre rig: inclination angle, positive top of the wheel to the left" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <!-- 486 -->
+    <ScalarVariable name="tyreRig.speed" valueReference="6404" description="Tyre rig: wheel speed (speed-dependent friction)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0" max="200" start="0"/>
+    </ScalarVariable>
+    <!-- 487 -->
+    <ScalarVariable name="tyreRig.Fx" valueReference="6410" description="Tyre rig: steady-state longitudinal force of the front axle&apos;s tyre law at the rig inputs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 488 -->
+    <ScalarVariable name="tyreRig.Fy" valueReference="6411" description="Tyre rig: steady-state lateral force at the rig inputs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 489 -->
+    <ScalarVariable name="tyreRig.Mz" valueReference="6412" description="Tyre rig: steady-state aligning moment at the rig inputs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 490 -->
+    <ScalarVariable name="tyreRig.nominalLoad" valueReference="6420" description="Tyre rig: nominal load of the front axle&apos;s tyre law (FNOMIN; Burckhardt: the static front wheel load)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 491 -->
+    <ScalarVariable name="tyreRig.muPeak" valueReference="6413" description="Tyre rig: peak friction coefficient available at the rig inputs" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2249,6 +2289,10 @@
       <Unknown index="447"/>
       <Unknown index="448"/>
       <Unknown index="449"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="491"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="46"/>
@@ -2416,6 +2460,11 @@
       <Unknown index="479"/>
       <Unknown index="480"/>
       <Unknown index="481"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

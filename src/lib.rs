@@ -5,6 +5,7 @@
 //! - `variables`: the variable table, the only place an FMI variable is declared.
 //! - `simulation`: the vehicle driven by the built-in manoeuvres, road and speed programs,
 //!   with the stability monitors (no FMI types).
+//! - `tyre_rig`: the front tyre's law at set load and slips, for tyre curves through FMI.
 //! - `units`: unit definitions used by the table.
 //! - `fmi2_exports`: the exported C API, one line per function into the generic layer.
 
@@ -12,6 +13,7 @@ mod fmi2_exports;
 mod model;
 pub mod preset_glue;
 pub mod simulation;
+pub mod tyre_rig;
 mod units;
 mod variables;
 pub mod vehicle_file;

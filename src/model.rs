@@ -24,6 +24,8 @@ pub struct Chassis {
     pub tolerance: Option<f64>,
     /// Preset, vehicle file, inertia estimate and calculated parameters.
     pub setup: crate::preset_glue::Setup,
+    /// Inputs of the tyre rig (`tyreRig.*`).
+    pub tyre_rig: crate::tyre_rig::TyreRig,
     /// Test-only: a setter that panics, to prove no panic crosses the C boundary.
     #[cfg(feature = "panic-test")]
     pub panic_trigger: f64,
@@ -71,6 +73,7 @@ impl Model for Chassis {
             start_time: 0.0,
             tolerance: None,
             setup: crate::preset_glue::Setup::default(),
+            tyre_rig: crate::tyre_rig::TyreRig::default(),
             #[cfg(feature = "panic-test")]
             panic_trigger: 0.0,
         }
@@ -138,6 +141,9 @@ impl Model for Chassis {
         finite("program", first_non_finite(&self.sim.program))?;
         finite("start time", first_non_finite(&self.start_time))?;
         finite("tolerance", first_non_finite(&self.tolerance))?;
+        if let Some(m) = self.tyre_rig.first_non_finite() {
+            return Err(format!("tyre rig input {m} is not finite"));
+        }
         self.sim.check_restored(initialised)
     }
 }

@@ -626,6 +626,12 @@ pub fn prepare(m: &mut Chassis, set: &SetRecord, log: &mut dyn Log) -> Result<()
     for v in table.iter().filter(|v| is_settable_parameter(v)) {
         write(v, m, &read(v, &work))?;
     }
+    // And each axle's MF 6.1 tyre, which is no FMI parameter: the `.tir` file's (or the
+    // default) coefficients, version and side (without this the file's coefficients never
+    // reached the vehicle, which drove on the default tyre whatever the file).
+    for k in 0..2 {
+        params_mut(m).tyre[k].mf61 = params(&work).tyre[k].mf61;
+    }
     m.setup = work.setup;
     Ok(())
 }

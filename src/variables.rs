@@ -18,6 +18,7 @@
 //! | 2000-2499, 2500-2999 | tyre and wheel front, rear |
 //! | 3000-3099 | per-wheel parameters |
 //! | 5000-5099 | calculated parameters (`preset_glue`) |
+//! | 6400-6499 | tyre rig (`tyre_rig`) |
 //! | 10000-10999 | inputs |
 //! | 20000-20999 | vehicle outputs |
 //! | 21000-21999 | per-corner outputs |
@@ -1055,6 +1056,7 @@ fn build() -> Vec<Variable<M>> {
     t.extend(corner_outputs!(2, "rl", 21200));
     t.extend(corner_outputs!(3, "rr", 21300));
     t.extend(crate::preset_glue::rows());
+    t.extend(crate::tyre_rig::rows());
     #[cfg(feature = "panic-test")]
     t.push(input(
         90000,

@@ -120,3 +120,59 @@ fn a_file_with_relaxation_lengths_drives_through_a_step_steer() {
     let ay = f.real("body.ay");
     assert!(ay.is_finite() && ay > 1.0, "{ay}");
 }
+
+#[test]
+fn the_files_coefficients_reach_the_vehicle_and_the_tyre_rig() {
+    // The every-term file, unlike the shipped one, differs from the default tyre in every
+    // coefficient: the rig's outputs are the tyre crate's law on the file, to the bit.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("crates/tyre/tests/data/every_term_mf61.tir");
+    let tyre = tyre::read_tir(&path).unwrap().tyre;
+    let f = Fmu::new();
+    assert_eq!(
+        f.set_str("tyre.front.tirFile", &path.display().to_string()),
+        fmi2OK
+    );
+    assert_eq!(f.exit(), fmi2Warning, "{}", f.errors());
+    assert_eq!(f.real("tyreRig.nominalLoad"), tyre.c.FNOMIN);
+    for (fz, kappa, alpha, gamma, vx) in [
+        (4000.0, 0.0, 0.0, 0.0, 0.0),
+        (3000.0, 0.05, 0.08, 0.03, 20.0),
+        (5500.0, -0.2, -0.15, -0.05, 10.0),
+    ] {
+        for (name, v) in [
+            ("tyreRig.Fz", fz),
+            ("tyreRig.slipRatio", kappa),
+            ("tyreRig.slipAngle", alpha),
+            ("tyreRig.camber", gamma),
+            ("tyreRig.speed", vx),
+        ] {
+            assert_eq!(f.set_real(name, v), fmi2OK);
+        }
+        let want = tyre.forces_on(
+            tyre::Side::Left,
+            &tyre::TyreInput {
+                fz,
+                kappa,
+                alpha,
+                gamma,
+                vx,
+                ..Default::default()
+            },
+        );
+        assert_eq!(f.real("tyreRig.Fx").to_bits(), want.fx.to_bits());
+        assert_eq!(f.real("tyreRig.Fy").to_bits(), want.fy.to_bits());
+        assert_eq!(f.real("tyreRig.Mz").to_bits(), want.mz.to_bits());
+        assert_eq!(f.real("tyreRig.muPeak").to_bits(), want.mu_peak.to_bits());
+    }
+    // The vehicle's own figures come from the file too: the axle cornering stiffness (the
+    // slope of the axle's F_y at zero slip angle, which the file's shifts move off the
+    // vertex by a little) is 2 K_y(F_z) of 4.E25 at the static wheel load, not the
+    // default tyre's.
+    let load = f.real("axle.front.staticLoad") / 2.0;
+    let ky = 2.0 * tyre.cornering_stiffness(load, 0.0);
+    let default = 2.0 * tyre::Mf61::default().cornering_stiffness(load, 0.0);
+    let got = f.real("axle.front.corneringStiffness");
+    assert!((got / ky - 1.0).abs() < 1e-3, "{got} {ky}");
+    assert!((got / default - 1.0).abs() > 0.05, "{got} {default}");
+}

@@ -1,4 +1,4 @@
-"""Command line: `chassis simulate | handling | ride | study | info | compare | sweep | batch`.
+"""Command line: `chassis simulate | handling | ride | study | tyre | info | compare | sweep | batch`.
 
 Every bad input ends with `chassis: error: ...` on stderr and exit code 2; Ctrl-C with exit
 code 130. Output files are written whole or not at all (report.atomic)."""
@@ -12,6 +12,7 @@ from .batch_cli import add_commands
 from .fmu import ChassisFMU, ToolkitError
 from .report import plot_bode, plot_run, plot_transmissibility, write_csv, write_json
 from .simulate import MANOEUVRES, iso_class, simulate, vehicle_values
+from .tyre import add_command as add_tyre_command
 
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
@@ -273,6 +274,7 @@ def build_parser():
     i.add_argument("--filter", help="only variables whose name contains this text (or matches it, with * ? [ ])")
     i.set_defaults(func=cmd_info)
 
+    add_tyre_command(sub)
     add_commands(sub)  # compare, sweep, batch
     return p
 

@@ -236,16 +236,17 @@ def vehicle_values(fmu, vehicle, params=None):
     return sv
 
 
-def vehicle_file(fmu, name):
-    """The vehicle file `name` as the FMU should get it: an absolute path if it exists as
-    given, else as given if the FMU's resources/ folder has it."""
+def vehicle_file(fmu, name, what="vehicle file", pattern="*.json"):
+    """The vehicle file (or other file the FMU reads, `what`, shipped as `pattern`) `name` as
+    the FMU should get it: an absolute path if it exists as given, else as given if the FMU's
+    resources/ folder has it."""
     path = Path(name).expanduser()
     if path.is_file():
         return str(path.resolve())
     if not path.is_absolute() and fmu.resource(name):
         return name
-    shipped = sorted(p.relative_to(fmu.dir / "resources").as_posix() for p in (fmu.dir / "resources").rglob("*.json"))
-    raise ToolkitError(f"vehicle file {name} not found (neither as given nor in the FMU's resources/, which has "
+    shipped = sorted(p.relative_to(fmu.dir / "resources").as_posix() for p in (fmu.dir / "resources").rglob(pattern))
+    raise ToolkitError(f"{what} {name} not found (neither as given nor in the FMU's resources/, which has "
                        f"{', '.join(shipped)})")
 
 

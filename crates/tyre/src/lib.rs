@@ -208,6 +208,17 @@ impl TyreParams {
         }
     }
 
+    /// The load the selected law's coefficients are referred to, N: `FNOMIN` (times `LFZO`
+    /// for MF 6.1), the linear law's nominal load; `None` for Burckhardt, which has none.
+    pub fn nominal_load(&self) -> Option<f64> {
+        match self.law {
+            LawKind::MagicFormula => Some(self.mf.FNOMIN),
+            LawKind::Mf61 => Some(self.mf61.c.FNOMIN * self.mf61.c.LFZO),
+            LawKind::Linear => Some(self.linear.fz_nominal),
+            LawKind::Burckhardt => None,
+        }
+    }
+
     /// [`ForceLaw::forces`] of this axle's tyre on the `side` of the vehicle: the MF 6.1 law
     /// mirrors a property file on the side opposite its `TYRESIDE`; the other laws are
     /// symmetric and ignore the side.

@@ -431,10 +431,10 @@ impl Mf61 {
         let lmuy = c.LMUY * scale / decay;
         let lmuxp = A_MU * lmux / (1.0 + (A_MU - 1.0) * lmux);
         let lmuyp = A_MU * lmuy / (1.0 + (A_MU - 1.0) * lmuy);
-        // 4.E13 and 4.E23.
+        // 4.E13 (with the inclination itself, not gamma*) and 4.E23.
         let mux = (c.PDX1 + c.PDX2 * dfz)
             * (1.0 + c.PPX3 * dpi + c.PPX4 * dpi * dpi)
-            * (1.0 - c.PDX3 * g * g)
+            * (1.0 - c.PDX3 * g_file * g_file)
             * lmux;
         let muy = (c.PDY1 + c.PDY2 * dfz)
             * (1.0 + c.PPY3 * dpi + c.PPY4 * dpi * dpi)
