@@ -190,6 +190,7 @@ impl Simulation {
             x: o.x,
             y: o.y,
             heading: o.heading,
+            axle_slip_angle: o.axle_slip_angle,
         }
     }
 

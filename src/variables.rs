@@ -382,6 +382,20 @@ macro_rules! event {
     };
 }
 
+/// The two rows (peak |x| and RMS from `manoeuvre.startTime` on) of signal `$k` of
+/// `m.sim.program.monitors.after_start` (`manoeuvre::monitor::AfterStart`).
+macro_rules! after_start {
+    ($vr:expr, $k:expr, $q:literal, $unit:literal, $what:literal) => {
+        [
+            mon!($vr, concat!("monitor.afterStart.maxAbs", $q), $unit,
+                 concat!("Maximum of |", $what, "| from manoeuvre.startTime on (0 before)"), after_start.peak[$k]),
+            out($vr + 1, concat!("monitor.afterStart.rms", $q), $unit,
+                concat!("RMS of ", $what, " from manoeuvre.startTime on, time-weighted over the internal steps (0 before)"),
+                |m| m.sim.program.monitors.after_start.rms($k)),
+        ]
+    };
+}
+
 pub static STEERING_KIND: EnumType = EnumType {
     name: "SteeringProgram",
     description: "Built-in steering-wheel program",
@@ -1039,6 +1053,11 @@ fn build() -> Vec<Variable<M>> {
     t.extend(event!(23040, "ltrLiftOff", "the first |LTR| = 1", at_ltr_lift));
     t.extend(event!(23050, "twoWheelLiftOff", "the first two-wheel lift-off", at_two_wheel_lift_off));
     t.extend(event!(23060, "spinOut", "spin-out (|body slip angle| = 20 deg)", at_spin_out));
+    t.extend(after_start!(23070, 0, "Ay", "m/s2", "lateral acceleration"));
+    t.extend(after_start!(23072, 1, "Roll", "rad", "roll angle"));
+    t.extend(after_start!(23074, 2, "YawRate", "rad/s", "yaw rate"));
+    t.extend(after_start!(23076, 3, "FrontSlipAngle", "rad", "front axle slip angle"));
+    t.extend(after_start!(23078, 4, "RearSlipAngle", "rad", "rear axle slip angle"));
     t.extend(suspension!(0, "front", 1000));
     t.extend(suspension!(1, "rear", 1500));
     t.extend(tyre_and_wheel!(0, "front", 2000));

@@ -73,12 +73,14 @@ pub struct Program {
 impl Program {
     /// Ready to run from the start: generates the road, clears states and monitors.
     pub fn start(params: ProgramParams, target_speed: f64) -> Self {
-        Self {
+        let mut p = Self {
             road: Road::new(params.road.clone()),
             params,
             target_speed,
             ..Default::default()
-        }
+        };
+        p.monitors.after_start = monitor::AfterStart::from(p.params.steering.start_time);
+        p
     }
 
     /// Commands at time `t`: what the vehicle gets over the next internal step. Calling it

@@ -63,6 +63,8 @@ pub struct Sample {
     pub x: f64,
     pub y: f64,
     pub heading: f64,
+    /// Axle slip angles (mean of each axle's two wheels), front and rear, rad.
+    pub axle_slip_angle: [f64; 2],
 }
 
 /// The vehicle's state at an event, interpolated to the event time inside the step.
@@ -206,6 +208,86 @@ fn ratio(r: Option<f64>, peak: f64) -> f64 {
     }
 }
 
+/// Signals of [`AfterStart`]: lateral acceleration, roll angle, yaw rate, front and rear
+/// axle slip angle.
+pub const AFTER_START_SIGNALS: usize = 5;
+
+/// Peak magnitude and RMS of five responses from a start time on (the manoeuvre's start:
+/// the responses to the steer, as Hassan's Monte Carlo reads them), taken at every
+/// internal step. The RMS is the trapezoidal time average of the square from the start
+/// (the sample at the start interpolated inside its step) to the last sample; both are 0
+/// until the start.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct AfterStart {
+    /// Start time, s.
+    pub start: f64,
+    /// Largest |x| of each signal since the start.
+    pub peak: [f64; AFTER_START_SIGNALS],
+    /// Integral of x^2 dt since the start.
+    pub integral_sq: [f64; AFTER_START_SIGNALS],
+    /// Time since the start covered by `integral_sq`, s.
+    pub duration: f64,
+    last: Option<(f64, [f64; AFTER_START_SIGNALS])>,
+}
+
+impl AfterStart {
+    /// Starting at `start` (s).
+    pub fn from(start: f64) -> Self {
+        Self {
+            start,
+            ..Default::default()
+        }
+    }
+
+    fn signals(s: &Sample) -> [f64; AFTER_START_SIGNALS] {
+        [
+            s.ay,
+            s.roll,
+            s.yaw_rate,
+            s.axle_slip_angle[0],
+            s.axle_slip_angle[1],
+        ]
+    }
+
+    fn update(&mut self, s: &Sample) {
+        let x = Self::signals(s);
+        let last = self.last.replace((s.t, x));
+        if s.t < self.start {
+            return;
+        }
+        // The interval integrated and the value at its beginning: from the previous sample,
+        // or from the start interpolated between the previous sample and this one.
+        let from = match last {
+            Some((t0, x0)) if t0 >= self.start => Some((t0, x0)),
+            Some((t0, x0)) if s.t > t0 => {
+                let f = (self.start - t0) / (s.t - t0);
+                Some((self.start, std::array::from_fn(|k| x0[k] + f * (x[k] - x0[k]))))
+            }
+            _ => None,
+        };
+        if let Some((t0, x0)) = from {
+            let dt = s.t - t0;
+            for k in 0..AFTER_START_SIGNALS {
+                self.integral_sq[k] += 0.5 * dt * (x0[k] * x0[k] + x[k] * x[k]);
+                self.peak[k] = self.peak[k].max(x0[k].abs());
+            }
+            self.duration += dt;
+        }
+        for k in 0..AFTER_START_SIGNALS {
+            self.peak[k] = self.peak[k].max(x[k].abs());
+        }
+    }
+
+    /// RMS of signal `k` since the start (0 before any time has passed).
+    pub fn rms(&self, k: usize) -> f64 {
+        if self.duration > 0.0 {
+            (self.integral_sq[k] / self.duration).sqrt()
+        } else {
+            0.0
+        }
+    }
+}
+
 /// The monitors. Times are -1 until the event happens.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Monitors {
@@ -230,6 +312,8 @@ pub struct Monitors {
     pub at_two_wheel_lift_off: Option<EventState>,
     pub at_spin_out: Option<EventState>,
     pub swd: Swd,
+    /// Peaks and RMS from the manoeuvre's start on ([`AfterStart`]).
+    pub after_start: AfterStart,
     /// The previous sample's values, for interpolating crossing times inside a step.
     last_t: Option<f64>,
     last_abs_ltr: f64,
@@ -255,6 +339,7 @@ impl Default for Monitors {
             at_two_wheel_lift_off: None,
             at_spin_out: None,
             swd: Swd::default(),
+            after_start: AfterStart::default(),
             last_t: None,
             last_abs_ltr: 0.0,
             last_eta: 0.0,
@@ -284,6 +369,7 @@ impl Monitors {
     pub fn update(&mut self, s: &Sample, swd: Option<&SwdTiming>) {
         let abs_ltr = s.ltr[0].abs().max(s.ltr[1].abs());
         self.peaks.update(s);
+        self.after_start.update(s);
         if !self.two_wheel_lift_off {
             self.before_lift_off.update(s);
         }

@@ -311,3 +311,40 @@ fn procedure_mode_coasts_the_fishhook_sine_with_dwell_and_j_turn_and_holds_the_o
     };
     assert_eq!(hold.effective_mode(SteeringKind::Fishhook), SpeedMode::Hold);
 }
+
+#[test]
+fn after_start_peak_and_rms_are_those_of_the_signal_from_the_start() {
+    // a_y = A sin(w t) sampled every 3 ms (the start at 1 s falls inside a step), from 0 to
+    // 5 s: RMS over [1, 5] s is sqrt((1/4) int sin^2) in closed form, the peak A.
+    let (amp, w, h, start, end) = (2.5, 2.0 * std::f64::consts::PI * 1.3, 0.003, 1.0, 5.0);
+    let mut monitors = Monitors::default();
+    monitors.after_start = manoeuvre::monitor::AfterStart::from(start);
+    let n = (end / h) as usize;
+    for k in 0..=n {
+        let t = k as f64 * h;
+        monitors.update(
+            &Sample {
+                t,
+                ay: amp * (w * t).sin(),
+                roll: 0.1 + 9.0 * (0.9 - t).max(0.0),
+                axle_slip_angle: [0.0, -0.02],
+                ..Default::default()
+            },
+            None,
+        );
+    }
+    let m = monitors.after_start;
+    let t_end = n as f64 * h;
+    let int_sin2 = |t: f64| t / 2.0 - (2.0 * w * t).sin() / (4.0 * w);
+    let rms = (amp * amp * (int_sin2(t_end) - int_sin2(start)) / (t_end - start)).sqrt();
+    assert!((m.duration - (t_end - start)).abs() < 1e-12, "{}", m.duration);
+    assert!((m.rms(0) / rms - 1.0).abs() < 1e-4, "{} {rms}", m.rms(0));
+    assert!(m.peak[0] <= amp && m.peak[0] > amp * 0.999, "{}", m.peak[0]);
+    // The roll before the start (up to 8.2 rad) is not counted; a constant signal has RMS
+    // = |x|.
+    assert!((m.peak[1] - 0.1).abs() < 1e-12 && (m.rms(1) - 0.1).abs() < 1e-12);
+    assert!((m.rms(4) - 0.02).abs() < 1e-12 && m.rms(3) == 0.0);
+    // Before the start nothing is recorded.
+    let early = Monitors::default();
+    assert_eq!(early.after_start.rms(0), 0.0);
+}

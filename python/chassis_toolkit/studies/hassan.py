@@ -46,16 +46,20 @@ PARAMETERS = {
     "B": (("susp.front.track", "susp.rear.track"), "track width"),
     "h_cg": (("vehicle.cgHeight",), "CG height"),
 }
-# Response key: (FMU output, label, display unit factor, unit). ISO 8855 signs: positive
-# a_y and yaw rate to the left, roll right side down; peaks and RMS are of the magnitude.
+# Response key: (FMU output, label, display unit factor, unit, the FMU's monitor suffix of
+# its peak and RMS from the steer on: monitor.afterStart.maxAbs<S>, monitor.afterStart.rms<S>).
+# ISO 8855 signs: positive a_y and yaw rate to the left, roll right side down; peaks and RMS
+# are of the magnitude.
 RESPONSES = {
-    "ay": ("body.ay", "lateral acceleration", 1.0, "m/s^2"),
-    "roll": ("body.roll", "roll angle", 180 / math.pi, "deg"),
-    "yaw_rate": ("body.yawRate", "yaw rate", 180 / math.pi, "deg/s"),
-    "alpha_f": ("axle.front.slipAngle", "front slip angle", 180 / math.pi, "deg"),
-    "alpha_r": ("axle.rear.slipAngle", "rear slip angle", 180 / math.pi, "deg"),
+    "ay": ("body.ay", "lateral acceleration", 1.0, "m/s^2", "Ay"),
+    "roll": ("body.roll", "roll angle", 180 / math.pi, "deg", "Roll"),
+    "yaw_rate": ("body.yawRate", "yaw rate", 180 / math.pi, "deg/s", "YawRate"),
+    "alpha_f": ("axle.front.slipAngle", "front slip angle", 180 / math.pi, "deg", "FrontSlipAngle"),
+    "alpha_r": ("axle.rear.slipAngle", "rear slip angle", 180 / math.pi, "deg", "RearSlipAngle"),
 }
-RECORD = tuple(r[0] for r in RESPONSES.values())
+MONITOR_NAMES = {key: (f"monitor.afterStart.maxAbs{r[4]}", f"monitor.afterStart.rms{r[4]}")
+                 for key, r in RESPONSES.items()}
+RECORD = tuple(n for pair in MONITOR_NAMES.values() for n in pair)
 SPREAD = 0.25                 # +-25 % of nominal (sec 3)
 FREQUENCY_MAX = 30.0          # Hz (sec 3: 0-30 Hz)
 AMPLITUDES = (0.010, 0.020)   # m, left and right sine road (sec 3)
@@ -64,21 +68,20 @@ FREQUENCIES = 40              # frequency samples per parameter
 BUDGET = len(PARAMETERS) * SAMPLES * FREQUENCIES  # 11,200
 VEHICLE, SPEED, STEER, DURATION = "passengerCar", 80 / 3.6, math.radians(40.0), 5.0
 STEER_START = 1.0             # s: the step steer's start; peaks and RMS are taken from here on
-OUTPUT_INTERVAL = 0.01        # s: 100 samples a second, above twice the highest excitation
+# One communication step per run: the FMU's monitors take the peaks and RMS at every
+# internal step (1 ms, 33 samples a period at 30 Hz), so no series needs to be sampled;
+# fmpy's per-step cost (a doStep and a recorder sample through ctypes) was most of a run's.
+OUTPUT_INTERVAL = DURATION
 PAPER_WHEELBASE_AY_PCT = 2.0  # sec 4: "When the wheelbase length decreases by 25 %, the lateral acceleration increases by nearly 2 %"
 
 
 def peak_rms(res):
-    """Peak |x| and RMS of each response over the run from the steer on, of the samples at
-    OUTPUT_INTERVAL (worker side, so the series need not travel). The peaks are of the
-    samples for all five responses alike (the FMU's monitors hold theirs at a two-wheel
-    lift-off, and have none for the axle slip angles)."""
-    on = res["time"] >= STEER_START - 1e-12
+    """Peak |x| and RMS of each response from the steer on, as the FMU's monitors give them
+    at the end of the run (`monitor.afterStart.*`: every internal step, RMS time-weighted)."""
     out = {}
-    for key, (name, *_r) in RESPONSES.items():
-        x = np.asarray(res[name][on], dtype=float)
-        out[f"peak_{key}"] = float(np.max(np.abs(x)))
-        out[f"rms_{key}"] = float(np.sqrt(np.mean(x * x)))
+    for key, (peak, rms) in MONITOR_NAMES.items():
+        out[f"peak_{key}"] = float(res[peak][-1])
+        out[f"rms_{key}"] = float(res[rms][-1])
     return out
 
 
@@ -339,8 +342,8 @@ def report_text(s, tables, figs):
              f"within +-25 %, {s['samples']} samples x {s['frequencies']} frequencies in 0-30 Hz "
              f"({s['monte_carlo_runs']} runs, seed {s['seed']}), {s['nominal_runs']} nominal runs, one per drawn "
              f"frequency, to normalise; {s['sobol_runs']} runs for the Sobol indices. {s['runs']} runs in "
-             f"{s['wall_s']:.1f} s. Peaks and RMS are of the samples at {OUTPUT_INTERVAL * 1e3:.0f} ms from the "
-             f"steer on ({STEER_START:g} s). The FMU's mechanisms over all runs: "
+             f"{s['wall_s']:.1f} s. Peaks and RMS are the FMU's monitors over every internal step from the "
+             f"steer on ({STEER_START:g} s), RMS time-weighted. The FMU's mechanisms over all runs: "
              + ", ".join(f"{k} {v}" for k, v in s["mechanisms"].items())
              + " (wheelLiftOff: an axle's |LTR| reached 1, a wheel unloaded for a moment by the road; the model "
              "stays valid there, the runs are kept).", "",
