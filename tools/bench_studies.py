@@ -9,11 +9,15 @@ session so both see the same load.
   truck    the 13 x 3 x 5 map of J-turns;
   C API    `native-bench throughput --mode reset --workers 2` before, between and after.
 
-Prints a Markdown table with the load average at each step and writes JSON to --out.
-Usage: bench_studies.py [--fmu FMU] [--native-bench EXE] [--out FILE] [--sobol]"""
+Prints a Markdown table with the load average at each step and the CPU time of the study's
+processes (this one and its Dask workers, from getrusage once the cluster is closed), and
+writes JSON to --out. `--samples`/`--frequencies` run a smaller hassan (per parameter) when
+the machine is too busy for the full one.
+Usage: bench_studies.py [--fmu FMU] [--native-bench EXE] [--out FILE] [--sobol] [--samples N --frequencies M]"""
 import argparse
 import json
 import os
+import resource
 import subprocess
 import tempfile
 import time
@@ -26,12 +30,20 @@ def native(exe, fmu, workers=2, seconds=3):
     return {"runs_per_s": float(kv["runs_per_s"]), "load": os.getloadavg()[0]}
 
 
+def cpu_s():
+    """CPU seconds of this process and of its finished children (the Dask workers)."""
+    own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--fmu", default="fmu/Chassis.fmu")
     p.add_argument("--native-bench", default="target/release/native-bench")
     p.add_argument("--out", default="target/bench/studies.json")
     p.add_argument("--sobol", action="store_true", help="also time the Sobol runs (10,240)")
+    p.add_argument("--samples", type=int, default=40, help="hassan: parameter samples per parameter (default 40)")
+    p.add_argument("--frequencies", type=int, default=40, help="hassan: frequencies per parameter (default 40)")
     a = p.parse_args()
     from chassis_toolkit.studies import hassan, truck
 
@@ -39,14 +51,17 @@ def main():
     fig["native_before"] = native(a.native_bench, a.fmu)
     with tempfile.TemporaryDirectory() as out:
         fig["load_hassan"] = os.getloadavg()[0]
-        t0 = time.perf_counter()
-        s = hassan.run(fmu=a.fmu, out=out, sobol_samples=0, progress=False)
-        fig["hassan"] = {"runs": s["runs"], "wall_s": time.perf_counter() - t0, "batch_s": s["wall_s"]}
+        t0, c0 = time.perf_counter(), cpu_s()
+        s = hassan.run(fmu=a.fmu, out=out, sobol_samples=0, progress=False, samples=a.samples,
+                       frequencies=a.frequencies)
+        fig["hassan"] = {"runs": s["runs"], "wall_s": time.perf_counter() - t0, "batch_s": s["wall_s"],
+                         "cpu_s": cpu_s() - c0}
         fig["native_between"] = native(a.native_bench, a.fmu)
         fig["load_truck"] = os.getloadavg()[0]
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), cpu_s()
         s = truck.run(fmu=a.fmu, out=out, progress=False)
-        fig["truck"] = {"runs": s["runs"], "wall_s": time.perf_counter() - t0, "batch_s": s["wall_s"]}
+        fig["truck"] = {"runs": s["runs"], "wall_s": time.perf_counter() - t0, "batch_s": s["wall_s"],
+                        "cpu_s": cpu_s() - c0}
         if a.sobol:
             t0 = time.perf_counter()
             s = hassan.run(fmu=a.fmu, out=out, samples=2, frequencies=2, progress=False, figures=False)
@@ -56,13 +71,15 @@ def main():
     with open(a.out, "w") as f:
         json.dump(fig, f, indent=2)
     nat = (fig["native_before"]["runs_per_s"] + fig["native_between"]["runs_per_s"] + fig["native_after"]["runs_per_s"]) / 3
-    print("| study | runs | wall time | runs per s | C API (2 workers) runs per s, same session | C API / study | load average |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
-    for key, name, load in (("hassan", "hassan Monte Carlo (11,200 + 280 nominal)", "load_hassan"),
-                            ("truck", "truck map 13 x 3 x 5", "load_truck")):
+    print("| study | runs | wall time | runs per s | C API (2 workers) runs per s, same session | C API / study | "
+          "CPU time, all processes | CPU per run | load average |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    hassan_name = (f"hassan Monte Carlo ({7 * a.samples * a.frequencies:,} + nominal)")
+    for key, name, load in (("hassan", hassan_name, "load_hassan"), ("truck", "truck map 13 x 3 x 5", "load_truck")):
         r = fig[key]
         rate = r["runs"] / r["wall_s"]
-        print(f"| {name} | {r['runs']} | {r['wall_s']:.1f} s | {rate:.1f} | {nat:.1f} | {nat / rate:.2f} | {fig[load]:.1f} |")
+        print(f"| {name} | {r['runs']} | {r['wall_s']:.1f} s | {rate:.1f} | {nat:.1f} | {nat / rate:.2f} | "
+              f"{r['cpu_s']:.1f} s | {1e3 * r['cpu_s'] / r['runs']:.1f} ms | {fig[load]:.1f} |")
     if "sobol" in fig:
         r = fig["sobol"]
         print(f"| hassan Sobol runs (10,240 + 64) | {r['runs']} | {r['wall_s']:.1f} s | {r['runs'] / r['wall_s']:.1f} | | | |")

@@ -14,6 +14,7 @@ POINTS = sorted({(s, float(v)): p["mechanism"] for (s, v), p in truck_paper.PAPE
                 | {((s, v), m) for s, v, m in truck_paper.boundary_points()})
 # Where the paper's eta_max "approaches unity" with the wheels lifted it calls the state
 # combined; the FMU's monitor calls it combined only when eta saturates before the lift-off.
+# The study's `paper_reading` applies the paper's reading (truck.ETA_APPROACHES_UNITY).
 KNOWN = {("dry", 55.0), ("dry", 60.0)}
 
 
@@ -24,14 +25,16 @@ def study(fmu_path, tmp_path_factory):
                      progress=False), out
 
 
-@pytest.mark.parametrize("point,mechanism", [
-    pytest.param(p, m, marks=pytest.mark.xfail(strict=True, reason="eta_max 0.985-0.988 at lift-off: wheelLiftOff"))
-    if p in KNOWN else (p, m) for p, m in POINTS])
+@pytest.mark.parametrize("point,mechanism", POINTS)
 def test_the_maps_mechanism_at_the_papers_points_is_the_papers(study, point, mechanism):
+    """On the paper's reading of combined; the FMU's strict verdict equals it except at
+    KNOWN (next test)."""
     t = study[0]["tables"]["map"]
     row = t[(t.surface == point[0]) & (t.speed_kmh == point[1])]
     assert len(row) == 1
-    assert row.mechanism.iloc[0] == mechanism
+    assert row.paper_reading.iloc[0] == mechanism
+    if point not in KNOWN:
+        assert row.mechanism.iloc[0] == mechanism
 
 
 def test_the_known_difference_is_a_lift_off_with_eta_near_one(study):
@@ -39,13 +42,18 @@ def test_the_known_difference_is_a_lift_off_with_eta_near_one(study):
     for s, v in KNOWN:
         r = t[(t.surface == s) & (t.speed_kmh == v)].iloc[0]
         assert r.mechanism == "wheelLiftOff" and r.peak_ltr == 1.0 and 0.95 <= r.eta_max < 1.0
+        assert r.paper_reading == "combined"
+    # The paper's own wheel lift-off at 50 km/h stays one on the reading: eta_max well below.
+    r = t[(t.surface == "dry") & (t.speed_kmh == 50.0)].iloc[0]
+    assert r.mechanism == r.paper_reading == "wheelLiftOff" and r.eta_max < 0.93
 
 
 def test_the_map_table_agrees_with_the_paper_points_table_and_the_report(study):
     s, out = study
     p = s["tables"]["paper_points"]
-    assert len(p) == len(POINTS) and s["paper_points_agree"] == len(POINTS) - len(KNOWN)
-    assert set(p.loc[~p.agrees].apply(lambda r: (r.surface, r.speed_kmh), axis=1)) == KNOWN
+    assert len(p) == len(POINTS) and s["paper_points_agree"] == len(POINTS)
+    assert s["paper_points_agree_strict"] == len(POINTS) - len(KNOWN)
+    assert set(p.loc[~p.agrees_strict].apply(lambda r: (r.surface, r.speed_kmh), axis=1)) == KNOWN
     assert (out / "truck_map.png").stat().st_size > 10_000
     assert f"{s['paper_points_agree']} of {s['paper_points']} points have the paper's mechanism" in (out / "truck.md").read_text()
 

@@ -7,7 +7,17 @@ mechanism is the FMU's own verdict (`monitor.mechanism`: stable, rolloverWarning
 |LTR| > 0.8, wheelLiftOff, sideSlip for eta saturated, combined, spinOut), its peak |LTR| (the
 larger axle's) and eta_max are held at the first two-wheel lift-off, as the summaries hold
 them. The map marks the paper's table points (120 deg: sec 3.1, sec 3.2 and Table 3) with the
-paper's mechanism beside the model's."""
+paper's mechanism beside the model's.
+
+The paper's "combined" is not the FMU's. The FMU calls a run combined when eta reaches 1
+(friction saturated) and the wheels lift; the paper calls its dry 55-60 km/h runs combined
+because "both LTR_max and eta_max approach unity" (sec 3.3; sec 3.1: eta_max "approximately
+1.0" at 60 km/h), and its 50 km/h run, lifted at eta_max 0.797 (Fig 8), wheel lift-off. The
+map's `paper_reading` column applies that reading: a wheelLiftOff run whose eta_max is at
+least ETA_APPROACHES_UNITY is combined. The paper gives no number; 0.95 lies between its own
+0.797 and unity, and every value from 0.93 to 0.98 gives the same mechanisms at the paper's
+points. The agreement with the paper is counted on this reading, and on the FMU's strict
+verdict beside it."""
 from __future__ import annotations
 
 import math
@@ -26,6 +36,7 @@ from ..fmu import ChassisFMU, ToolkitError
 SPEEDS_KMH = tuple(float(v) for v in range(20, 81, 5))          # 13 speeds
 SURFACES = ("dry", "wet", "ice")
 AMPLITUDES_DEG = (60.0, 90.0, 120.0, 150.0, 180.0)              # the paper's 120 deg in the middle
+ETA_APPROACHES_UNITY = 0.95
 MECHANISMS = ("stable", "rolloverWarning", "wheelLiftOff", "sideSlip", "combined", "spinOut")
 COLOURS = {"stable": "#b8e0b8", "rolloverWarning": "#ffe08a", "wheelLiftOff": "#f4a582", "sideSlip": "#92c5de",
            "combined": "#c2a5cf", "spinOut": "#878787"}
@@ -70,10 +81,13 @@ def run(fmu=None, out="out", speeds=SPEEDS_KMH, surfaces=SURFACES, amplitudes=AM
                               peak_roll_deg=f["peak_roll_deg"].to_numpy(),
                               two_wheel_lift_off=f["two_wheel_lift_off"].to_numpy(),
                               ended_by_fmu_s=f["stopped_at_s"].to_numpy() if "stopped_at_s" in f else np.nan))
+    table["paper_reading"] = [paper_reading(m, e) for m, e in zip(table["mechanism"], table["eta_max"])]
     points = paper_points(table)
     agree = int(points["agrees"].sum()) if len(points) else 0
+    strict = int(points["agrees_strict"].sum()) if len(points) else 0
     summary = dict(speeds_kmh=list(speeds), surfaces=list(surfaces), amplitudes_deg=list(amplitudes),
-                   runs=len(grid), wall_s=wall, paper_points=len(points), paper_points_agree=agree)
+                   runs=len(grid), wall_s=wall, paper_points=len(points), paper_points_agree=agree,
+                   paper_points_agree_strict=strict, eta_approaches_unity=ETA_APPROACHES_UNITY)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     tables = dict(map=table, paper_points=points)
@@ -83,6 +97,11 @@ def run(fmu=None, out="out", speeds=SPEEDS_KMH, surfaces=SURFACES, amplitudes=AM
     summary["files"] = [str(x) for x in paths + figs]
     summary["tables"] = tables
     return summary
+
+
+def paper_reading(mechanism, eta_max):
+    """The paper's mechanism for a run the FMU judged `mechanism` (module doc)."""
+    return "combined" if mechanism == "wheelLiftOff" and eta_max >= ETA_APPROACHES_UNITY else mechanism
 
 
 def paper_points(table):
@@ -100,11 +119,12 @@ def paper_points(table):
         r = hit.iloc[0]
         p = table_points.get((surface, kmh), {})
         rows.append(dict(surface=surface, speed_kmh=kmh, amplitude_deg=120.0, source=source, paper=mech,
-                         model=r.mechanism, agrees=mech == r.mechanism, peak_ltr=r.peak_ltr,
+                         model=r.mechanism, reading=r.paper_reading, agrees=mech == r.paper_reading,
+                         agrees_strict=mech == r.mechanism, peak_ltr=r.peak_ltr,
                          paper_ltr=p.get("ltr_max", max(p["ltr"]) if "ltr" in p else (1.0 if p.get("lift_off") else math.nan)),
                          eta_max=r.eta_max, paper_eta=p.get("eta_max", math.nan)))
-    cols = ["surface", "speed_kmh", "amplitude_deg", "source", "paper", "model", "agrees", "peak_ltr", "paper_ltr",
-            "eta_max", "paper_eta"]
+    cols = ["surface", "speed_kmh", "amplitude_deg", "source", "paper", "model", "reading", "agrees", "agrees_strict",
+            "peak_ltr", "paper_ltr", "eta_max", "paper_eta"]
     return pd.DataFrame(rows, columns=cols).sort_values(["surface", "speed_kmh"], kind="stable").reset_index(drop=True)
 
 
@@ -114,12 +134,15 @@ def headline(s, points):
              f"{s['runs']} J-turns in {s['wall_s']:.1f} s"]
     for r in points[points.source == "table"].itertuples():
         lines.append(f"paper table point    {r.surface} {r.speed_kmh:.0f} km/h 120 deg: paper {r.paper}, map {r.model}"
+                     f"{'' if r.reading == r.model else f' ({r.reading} on the paper reading)'}"
                      f" (LTR {r.peak_ltr:.3f}, eta {r.eta_max:.3f}){'' if r.agrees else '  DIFFERS'}")
     t = points[points.source == "table"]
     lines.append(f"agreement            {int(t.agrees.sum())} of {len(t)} table points, {s['paper_points_agree']} of "
-                 f"{s['paper_points']} with the boundary map's (sec 3.3)")
+                 f"{s['paper_points']} with the boundary map's (sec 3.3), the paper's combined read as wheel lift-off "
+                 f"with eta_max >= {ETA_APPROACHES_UNITY:g}; {s['paper_points_agree_strict']} of {s['paper_points']} "
+                 "on the FMU's strict verdict")
     for r in points[~points.agrees].itertuples():
-        lines.append(f"differs              {r.surface} {r.speed_kmh:.0f} km/h: paper {r.paper}, map {r.model} "
+        lines.append(f"differs              {r.surface} {r.speed_kmh:.0f} km/h: paper {r.paper}, map {r.reading} "
                      f"(LTR {r.peak_ltr:.3f}, eta {r.eta_max:.3f})")
     return lines
 
@@ -192,10 +215,14 @@ def report_text(s, tables, figs):
              "Mechanism: the FMU's monitor; peak |LTR| (larger axle) and eta_max held at the first two-wheel lift-off.",
              "", "## Against the seed: the paper's points (120 deg), its J-turn table and its boundary map (sec 3.3)", "",
              markdown_table(p, ".3g"), "",
-             f"{s['paper_points_agree']} of {s['paper_points']} points have the paper's mechanism. Where they differ "
-             "the paper calls the state combined because eta_max 'approaches unity' with the wheels lifted; the FMU "
-             "calls it combined only when eta saturates (reaches 1) before the lift-off, and its eta_max held at the "
-             "lift-off stays just short of 1 there.", "",
+             f"{s['paper_points_agree']} of {s['paper_points']} points have the paper's mechanism (column "
+             "`reading`), reading the paper's combined as it defines it: the wheels lifted while 'both LTR_max and "
+             "eta_max approach unity' (sec 3.3), taken as wheel lift-off with eta_max >= "
+             f"{s['eta_approaches_unity']:g} (the paper gives no number; its own 50 km/h lift-off at eta_max 0.797 "
+             "stays wheel lift-off, and any value from 0.93 to 0.98 gives the same result here). On the FMU's strict "
+             "verdict (column `model`: combined only when eta reaches 1), "
+             f"{s['paper_points_agree_strict']} of {s['paper_points']} agree: its eta_max at the dry 55 and 60 km/h "
+             "lift-offs is just short of 1.", "",
              "## Runs by mechanism", "", markdown_table(count), ""]
     lines += [f"![{Path(f).stem}]({Path(f).name})" for f in figs]
     return "\n".join(lines) + "\n"
