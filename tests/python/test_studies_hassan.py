@@ -94,3 +94,23 @@ def test_options_the_study_has_no_use_for_are_refused():
     r = subprocess.run([sys.executable, "-m", "chassis_toolkit.cli", "study", "hassan", "--samples", "1"],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "samples = 1" in r.stderr
+
+
+def test_the_monitors_peaks_and_rms_are_those_of_the_series_from_the_steer_on(fmu):
+    """The study reads `monitor.afterStart.*` at the end of one 5 s step; the same run
+    sampled at every internal step (1 ms) gives the same peaks and, by the trapezoidal rule
+    from the steer on, the same RMS."""
+    from chassis_toolkit.simulate import simulate
+    nominal = hassan.nominal_values(fmu, hassan.VEHICLE, None)
+    case = hassan.case_for({}, nominal, {"L": 0.8}, 7.3, hassan.VEHICLE)
+    signals = [r[0] for r in hassan.RESPONSES.values()]
+    res, _ = simulate(**case.simulate_kwargs(), fmu=fmu, output_interval=1e-3, record=signals + list(hassan.RECORD))
+    on = res["time"] >= hassan.STEER_START - 1e-12
+    t = res["time"][on]
+    assert t[0] == pytest.approx(hassan.STEER_START) and t[-1] == pytest.approx(hassan.DURATION)
+    for key, (peak, rms) in hassan.MONITOR_NAMES.items():
+        x = res[hassan.RESPONSES[key][0]][on]
+        assert res[peak][-1] == pytest.approx(np.max(np.abs(x)), rel=1e-12)
+        trapezoid = np.sqrt(np.sum(0.5 * np.diff(t) * (x[:-1] ** 2 + x[1:] ** 2)) / (t[-1] - t[0]))
+        assert res[rms][-1] == pytest.approx(trapezoid, rel=1e-9)
+        assert res[rms][-1] > 0
