@@ -19,6 +19,8 @@ pub struct Chassis {
     pub tolerance: Option<f64>,
     /// Preset, vehicle file, inertia estimate and calculated parameters.
     pub setup: Setup,
+    /// Inputs of the tyre rig (`tyreRig.*`).
+    pub tyre_rig: crate::tyre_rig::TyreRig,
     /// Test-only: a setter that panics, to prove no panic crosses the C boundary.
     #[cfg(feature = "panic-test")]
     pub panic_trigger: f64,

@@ -55,6 +55,7 @@ impl Model for Chassis {
             start_time: 0.0,
             tolerance: None,
             setup: Setup::default(),
+            tyre_rig: crate::tyre_rig::TyreRig::default(),
             #[cfg(feature = "panic-test")]
             panic_trigger: 0.0,
         }
@@ -122,6 +123,9 @@ impl Model for Chassis {
         finite("program", first_non_finite(&self.sim.program))?;
         finite("start time", first_non_finite(&self.start_time))?;
         finite("tolerance", first_non_finite(&self.tolerance))?;
+        if let Some(m) = self.tyre_rig.first_non_finite() {
+            return Err(format!("tyre rig input {m} is not finite"));
+        }
         self.sim.check_restored(initialised)
     }
 }

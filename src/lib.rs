@@ -7,6 +7,7 @@
 //! - `setup`: preset, vehicle file, inertia estimate and the precedence between them.
 //! - `simulation`: the vehicle driven by the built-in manoeuvres, road and speed programs,
 //!   with the stability monitors (no FMI types).
+//! - `tyre_rig`: the front tyre's law at set load and slips, for tyre curves through FMI.
 //! - `units`: unit definitions used by the table.
 //! - the exported C API: `fmi2::export!(Chassis)`, every FMI function of the generic layer.
 
@@ -15,6 +16,7 @@ mod fmu;
 pub mod setup;
 pub mod simulation;
 mod table;
+pub mod tyre_rig;
 mod units;
 pub mod vehicle_file;
 

@@ -418,6 +418,12 @@ pub fn prepare<M: Configurable>(
     for v in table.iter().filter(|v| is_settable_parameter(v)) {
         write(v, m, &v.accessor.read(&work))?;
     }
+    // And each axle's MF 6.1 tyre, which is no FMI parameter: the `.tir` file's (or the
+    // default) coefficients, version and side (without this the file's coefficients never
+    // reached the vehicle, which drove on the default tyre whatever the file).
+    for k in 0..2 {
+        m.params_mut().tyre[k].mf61 = work.params().tyre[k].mf61;
+    }
     *m.setup_mut() = work.setup().clone();
     Ok(())
 }

@@ -22,6 +22,7 @@
 //! | 2000-2499, 2500-2999 | tyre and wheel front, rear | `tyres.rs` |
 //! | 3000-3099 | per-wheel parameters | `tyres.rs` |
 //! | 5000-5099 | calculated parameters | `setup.rs` |
+//! | 6400-6499 | tyre rig | `../tyre_rig.rs` |
 //! | 10000-10999 | inputs | `inputs.rs` |
 //! | 20000-20999 | vehicle outputs | `outputs.rs` |
 //! | 21000-21999 | per-corner outputs | `outputs.rs` |
@@ -322,6 +323,7 @@ pub fn variables() -> Vec<Variable<M>> {
     t.extend(inputs::corner_rows());
     t.extend(outputs::corner_rows());
     t.extend(setup::rows());
+    t.extend(crate::tyre_rig::rows());
     #[cfg(feature = "panic-test")]
     t.push(input(
         90000,
