@@ -10,6 +10,7 @@
 // read better than zipped iterators there. `!(x > 0.0)` is meant: it also rejects NaN.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod axle;
 pub mod derived;
 pub mod elements;
 pub mod estimate;
@@ -180,7 +181,7 @@ impl Motion {
             t,
             yaw: x[idx::YAW],
             cg: model::cg_yaw_velocity(x),
-            wheels: model::wheel_vertical_speeds(p, x),
+            wheels: axle::wheel_vertical_speeds(p, x),
         }
     }
 }

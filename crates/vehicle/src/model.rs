@@ -8,9 +8,10 @@
 use serde::{Deserialize, Serialize};
 use tyre::{TyreInput, TyreParams};
 
+use crate::axle::{self, Corners};
 use crate::elements::{air_pipe_accel, damper_force, spring_force, stop_force};
 use crate::io::Inputs;
-use crate::params::{Params, SpringKind, SuspensionKind};
+use crate::params::{Params, SpringKind};
 
 /// Number of states.
 pub const N_STATES: usize = 40;
@@ -138,11 +139,11 @@ fn side(i: usize) -> f64 {
     }
 }
 
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -152,11 +153,11 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 
 /// Body-to-yaw-frame rotation `A = Ry(theta) Rx(phi)` by its sines and cosines.
 #[derive(Clone, Copy)]
-struct Tilt {
-    sp: f64,
-    cp: f64,
-    st: f64,
-    ct: f64,
+pub(crate) struct Tilt {
+    pub sp: f64,
+    pub cp: f64,
+    pub st: f64,
+    pub ct: f64,
 }
 
 impl Tilt {
@@ -185,7 +186,7 @@ impl Tilt {
         [self.ct, self.st * self.sp, self.st * self.cp]
     }
     /// Second row of `A`: the yaw-frame Y direction in body components.
-    fn row_y(self) -> [f64; 3] {
+    pub(crate) fn row_y(self) -> [f64; 3] {
         [0.0, self.cp, -self.sp]
     }
     /// World height change of a body-fixed offset `p` (third row of `A`).
@@ -302,7 +303,7 @@ fn solve_spd6(a: &[[f64; 6]; 6], b: [f64; 6]) -> Option<[f64; 6]> {
 /// `(sin e, cos e)` by their Taylor series for the small angles of body roll and pitch and of
 /// compliance steer: exact to rounding for |e| < 0.25 rad (the first omitted terms are below
 /// 1e-21 relative), and cheaper than the library's `sin_cos`, which is used beyond.
-fn small_sin_cos(e: f64) -> (f64, f64) {
+pub(crate) fn small_sin_cos(e: f64) -> (f64, f64) {
     const S: [f64; 6] = [
         -1.0 / 6.0,
         1.0 / 120.0,
@@ -409,62 +410,65 @@ impl crate::solver::OdeSystem for Rhs<'_> {
     }
 }
 
-/// Evaluates `dx = f(x)` and records forces in `e`. No allocation.
-pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e: &mut Eval) {
+/// The sprung body's attitude and velocities, the first stage.
+#[derive(Clone, Copy)]
+struct Pose {
+    tilt: Tilt,
+    /// Body-axis velocities u, v, w, m/s, and rates p, q, r, rad/s.
+    vel: [f64; 3],
+    om: [f64; 3],
+    /// Sine and cosine of the heading.
+    yaw_sin: f64,
+    yaw_cos: f64,
+}
+
+#[inline(always)]
+fn pose(x: &[f64]) -> Pose {
     use idx::*;
-    let g = p.vehicle.gravity;
     let (sp, cp) = small_sin_cos(x[ROLL]);
     let (st, ct) = small_sin_cos(x[PITCH]);
-    let (sy, cy) = x[YAW].sin_cos();
-    let tilt = Tilt { sp, cp, st, ct };
-    let vel = [x[U], x[V], x[W]];
-    let om = [x[P], x[Q], x[R]];
-    let h_s = d.h_s;
-
-    // --- Vertical: suspension deflections, spring/damper forces, tyre loads. ---
-    let mut zw = [0.0; 4]; // wheel-centre height
-    let mut zwd = [0.0; 4];
-    let mut zseat = [0.0; 4];
-    let mut zseatd = [0.0; 4];
-    for k in 0..2 {
-        let (l, r) = (2 * k, 2 * k + 1);
-        match p.susp[k].kind {
-            SuspensionKind::Independent => {
-                for i in [l, r] {
-                    zw[i] = x[ZU + i];
-                    zwd[i] = x[WU + i];
-                    zseat[i] = zw[i];
-                    zseatd[i] = zwd[i];
-                }
-            }
-            SuspensionKind::SolidAxle => {
-                let (za, zad) = (x[ZU + l], x[WU + l]);
-                let (sa, ca) = x[ZU + r].sin_cos();
-                let pad = x[WU + r];
-                let ht = 0.5 * p.susp[k].track;
-                let hs = 0.5 * p.susp[k].spring_track;
-                zw[l] = za + ht * sa;
-                zw[r] = za - ht * sa;
-                zwd[l] = zad + ht * ca * pad;
-                zwd[r] = zad - ht * ca * pad;
-                zseat[l] = za + hs * sa;
-                zseat[r] = za - hs * sa;
-                zseatd[l] = zad + hs * ca * pad;
-                zseatd[r] = zad - hs * ca * pad;
-            }
-        }
+    let (yaw_sin, yaw_cos) = x[YAW].sin_cos();
+    Pose {
+        tilt: Tilt { sp, cp, st, ct },
+        vel: [x[U], x[V], x[W]],
+        om: [x[P], x[Q], x[R]],
+        yaw_sin,
+        yaw_cos,
     }
+}
+
+/// Suspension deflections and the forces between body and unsprung parts.
+struct Suspension {
+    /// Spring deflection (compression positive), m.
+    xs: [f64; 4],
+    /// Spring + damper + active + anti-roll bar, on the body, up, N.
+    fsusp: [f64; 4],
+}
+
+/// Springs, bump stops, dampers, active forces and anti-roll bars at the spring points.
+#[inline(always)]
+fn suspension(
+    p: &Params,
+    d: &Derived,
+    inp: &Inputs,
+    x: &[f64],
+    s: &Pose,
+    c: &Corners,
+    e: &mut Eval,
+) -> Suspension {
+    use idx::*;
+    let (tilt, vel, om) = (s.tilt, s.vel, s.om);
     let mut xs = [0.0; 4];
     let mut xsd = [0.0; 4];
-    let mut fsusp = [0.0; 4]; // spring + damper + active (on body, up)
+    let mut fsusp = [0.0; 4];
     for i in 0..4 {
         let a = &p.susp[corner_axle(i)];
         let pt = [d.cx[i], d.sy[i], d.z_rc[i]];
         let zc = x[Z] + tilt.height(pt);
         let vpt = cross(om, pt);
         let zcd = tilt.height([vel[0] + vpt[0], vel[1] + vpt[1], vel[2] + vpt[2]]);
-        xs[i] = (zseat[i] - d.zu_ref[i]) - (zc - d.zc_ref[i]);
-        xsd[i] = zseatd[i] - zcd;
+        xs[i] = (c.zseat[i] - d.zu_ref[i]) - (zc - d.zc_ref[i]);
+        xsd[i] = c.zseatd[i] - zcd;
         let spring = spring_force(&a.spring, d.preload[i], xs[i], x[AIR_W + i])
             + stop_force(&a.spring, xs[i]);
         let damp = damper_force(&a.damper, inp.damper_scale[i], xsd[i]);
@@ -481,18 +485,51 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         fsusp[l] += f;
         fsusp[r] -= f;
     }
+    Suspension { xs, fsusp }
+}
+
+/// Tyre loads from the wheel-centre heights over the road.
+#[inline(always)]
+fn tyre_loads(p: &Params, inp: &Inputs, c: &Corners, e: &mut Eval) -> [f64; 4] {
     let mut fz = [0.0; 4];
     for i in 0..4 {
         let k = corner_axle(i);
-        let defl = p.wheel[k].unloaded_radius - (zw[i] - inp.road_height[i]);
-        let rate = -(zwd[i] - inp.road_height_rate[i]);
+        let defl = p.wheel[k].unloaded_radius - (c.zw[i] - inp.road_height[i]);
+        let rate = -(c.zwd[i] - inp.road_height_rate[i]);
         let (f, gap) = p.tyre[k].vertical.load(defl, rate);
         fz[i] = f;
         e.gap[i] = gap;
     }
     e.fz = fz;
+    fz
+}
 
-    // --- Wheel kinematics (in the yaw frame) at the attachment points. ---
+/// What the tyre stage gives the later ones.
+struct Tyres {
+    /// Yaw-frame velocity of each wheel's attachment point, m/s.
+    vpx: [f64; 4],
+    vpy: [f64; 4],
+    forces: [tyre::TyreForces; 4],
+    /// `(sin, cos)` of each road-wheel angle with compliance steer.
+    dsc: [(f64, f64); 4],
+}
+
+/// Wheel kinematics, geometric steering (cached per input), tyre forces and compliance
+/// steer (Hac eq 18).
+#[inline(always)]
+fn tyres(
+    p: &Params,
+    d: &Derived,
+    inp: &Inputs,
+    x: &[f64],
+    s: &Pose,
+    c: &Corners,
+    fz: &[f64; 4],
+    e: &mut Eval,
+) -> Tyres {
+    use idx::*;
+    let (tilt, vel, om) = (s.tilt, s.vel, s.om);
+    // Wheel kinematics (in the yaw frame) at the attachment points.
     let mut vpx = [0.0; 4];
     let mut vpy = [0.0; 4];
     for i in 0..4 {
@@ -502,8 +539,6 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         vpx[i] = vy[0];
         vpy[i] = vy[1];
     }
-
-    // --- Steering (geometric), tyre forces, compliance steer (Hac eq 18). ---
     let key = [
         inp.steering_wheel_angle,
         inp.rear_steer_angle,
@@ -527,22 +562,18 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     let mut tins = [TyreInput::default(); 4];
     for i in 0..4 {
         let k = corner_axle(i);
-        let (_, s, c) = geom[i];
-        let vxw = c * vpx[i] + s * vpy[i];
-        let vyw = -s * vpx[i] + c * vpy[i];
+        let (_, s, c_) = geom[i];
+        let vxw = c_ * vpx[i] + s * vpy[i];
+        let vyw = -s * vpx[i] + c_ * vpy[i];
         let re = p.wheel[k].rolling_radius;
         // Slips for the law: lagged states plus the tyre crate's low-speed damping.
         let (kappa, alpha) =
             p.tyre[k].slips(x[KAPPA + i], x[ALPHA + i], vxw, vyw, x[OMEGA + i] * re);
-        let gamma = match p.susp[k].kind {
-            SuspensionKind::Independent => -p.susp[k].camber_roll_coeff * x[ROLL],
-            SuspensionKind::SolidAxle => -x[ZU + 2 * k + 1],
-        };
         tins[i] = TyreInput {
             fz: fz[i],
             kappa,
             alpha,
-            gamma,
+            gamma: c.gamma[i],
             vx: vxw,
             mu_scale: inp.friction_scale[i],
             surface: p.surface[i],
@@ -568,14 +599,47 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
             small_sin_cos(eps)
         };
         for i in [2 * k, 2 * k + 1] {
-            let (g, s, c) = geom[i];
+            let (g, s, c_) = geom[i];
             delta[i] = g - eps;
-            dsc[i] = (s * ce - c * se, c * ce + s * se);
+            dsc[i] = (s * ce - c_ * se, c_ * ce + s * se);
         }
     }
     e.delta = delta;
+    Tyres {
+        vpx,
+        vpy,
+        forces,
+        dsc,
+    }
+}
 
-    // --- Forces on the body, per corner, then summed pairwise (mirror-exact). ---
+/// Forces the corners pass to the body besides the suspension's.
+struct CornerForces {
+    /// Tyre forces turned into the yaw frame, `[x, y]`, N.
+    fxy: [[f64; 2]; 4],
+    /// Jacking (Hac eq 1) and anti-dive/anti-squat forces on the body, up, N.
+    fjack: [f64; 4],
+    fanti: [f64; 4],
+}
+
+/// The body's equations: the corner wrenches, aligning moments, the unsprung horizontal
+/// inertia, gravity, aerodynamics and the gyroscopic terms, solved through the composite
+/// 6x6 mass matrix. Returns the accelerations, the yaw-frame CG velocity and the corner
+/// forces the unsprung stage needs.
+#[inline(always)]
+fn body(
+    p: &Params,
+    d: &Derived,
+    inp: &Inputs,
+    s: &Pose,
+    susp: &Suspension,
+    ty: &Tyres,
+    e: &mut Eval,
+) -> ([f64; 6], [f64; 3], [f64; 3], CornerForces) {
+    let g = p.vehicle.gravity;
+    let (tilt, vel, om) = (s.tilt, s.vel, s.om);
+    let h_s = d.h_s;
+    // Forces on the body, per corner, then summed pairwise (mirror-exact).
     let h_over_l = p.vehicle.cg_height / p.vehicle.wheelbase;
     let mut wr = [Wrench::default(); 4];
     let mut fxy = [[0.0; 2]; 4];
@@ -583,7 +647,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     let mut fanti = [0.0; 4];
     for i in 0..4 {
         let k = corner_axle(i);
-        let (s, c) = dsc[i];
+        let (s, c) = ty.dsc[i];
         let fxx = c * e.fx[i] - s * e.fy[i];
         let fyy = s * e.fx[i] + c * e.fy[i];
         fxy[i] = [fxx, fyy];
@@ -604,7 +668,7 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         w.add(
             &tilt,
             [d.cx[i], d.sy[i], d.z_rc[i]],
-            [0.0, 0.0, fsusp[i] + fanti[i]],
+            [0.0, 0.0, susp.fsusp[i] + fanti[i]],
         );
     }
     let mut q = wr[0].plus(&wr[1]).plus(&wr[2].plus(&wr[3]));
@@ -667,76 +731,46 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
     // which the integrator's check rejects.
     let acc =
         solve_spd6(&mm, [q.f[0], q.f[1], q.f[2], q.m[0], q.m[1], q.m[2]]).unwrap_or([f64::NAN; 6]);
-    let (udot, vdot, wdot) = (acc[0], acc[1], acc[2]);
-    let (pdot, qdot, rdot) = (acc[3], acc[4], acc[5]);
-    dx[U] = udot;
-    dx[V] = vdot;
-    dx[W] = wdot;
-    dx[P] = pdot;
-    dx[Q] = qdot;
-    dx[R] = rdot;
-    e.udot = udot;
-    e.vdot = vdot;
-    e.wdot = wdot;
+    (acc, wv, vcg, CornerForces { fxy, fjack, fanti })
+}
 
-    // Kinematics: Euler-angle rates and global velocity.
+/// Kinematics: body-axis accelerations, Euler-angle rates and the global velocity.
+#[inline(always)]
+fn kinematics(s: &Pose, acc: &[f64; 6], vcg: [f64; 3], dx: &mut [f64], e: &mut Eval) {
+    use idx::*;
+    let Tilt { sp, cp, st, ct } = s.tilt;
+    let om = s.om;
+    dx[U] = acc[0];
+    dx[V] = acc[1];
+    dx[W] = acc[2];
+    dx[P] = acc[3];
+    dx[Q] = acc[4];
+    dx[R] = acc[5];
+    e.udot = acc[0];
+    e.vdot = acc[1];
+    e.wdot = acc[2];
     let tt = st / ct;
     let qs_rc = om[1] * sp + om[2] * cp;
     dx[ROLL] = om[0] + qs_rc * tt;
     dx[PITCH] = om[1] * cp - om[2] * sp;
     dx[YAW] = qs_rc / ct;
-    dx[X] = cy * vcg[0] - sy * vcg[1];
-    dx[Y] = sy * vcg[0] + cy * vcg[1];
+    dx[X] = s.yaw_cos * vcg[0] - s.yaw_sin * vcg[1];
+    dx[Y] = s.yaw_sin * vcg[0] + s.yaw_cos * vcg[1];
     dx[Z] = vcg[2];
+}
 
-    // --- Unsprung vertical dynamics. ---
-    for k in 0..2 {
-        let (l_, r_) = (2 * k, 2 * k + 1);
-        let a = &p.susp[k];
-        match a.kind {
-            SuspensionKind::Independent => {
-                for i in [l_, r_] {
-                    let m = d.m_u[i];
-                    dx[ZU + i] = x[WU + i];
-                    dx[WU + i] = (fz[i] - fsusp[i] - fjack[i] - fanti[i] - m * g) / m;
-                }
-            }
-            SuspensionKind::SolidAxle => {
-                let ma = d.m_u[l_] + d.m_u[r_];
-                let ht = 0.5 * a.track;
-                let hs = 0.5 * a.spring_track;
-                let (_, ca) = x[ZU + r_].sin_cos();
-                dx[ZU + l_] = x[WU + l_];
-                dx[ZU + r_] = x[WU + r_];
-                dx[WU + l_] = ((fz[l_] + fz[r_])
-                    - (fsusp[l_] + fsusp[r_])
-                    - (fanti[l_] + fanti[r_])
-                    - ma * g)
-                    / ma;
-                // Lateral link (Panhard) force at roll-centre height: tyre forces less the
-                // axle's own lateral inertia (acceleration of its attachment point).
-                let pt = [d.cx[l_], 0.0, d.z_rc[l_]];
-                let (tangential, centripetal) =
-                    (cross([pdot, qdot, rdot], pt), cross(om, cross(om, pt)));
-                let acc_pt = [
-                    udot + wv[0] + tangential[0] + centripetal[0],
-                    vdot + wv[1] + tangential[1] + centripetal[1],
-                    wdot + wv[2] + tangential[2] + centripetal[2],
-                ];
-                let hy = tilt.row_y();
-                let ay_pt = dot(hy, acc_pt);
-                let fy_tyres = fxy[l_][1] + fxy[r_][1];
-                let f_link = fy_tyres - ma * ay_pt;
-                let re = p.wheel[k].unloaded_radius;
-                let moment = ca * ht * (fz[l_] - fz[r_]) - hs * (fsusp[l_] - fsusp[r_])
-                    + re * fy_tyres
-                    + (a.roll_centre_height - re) * f_link;
-                dx[WU + r_] = moment / a.axle_roll_inertia;
-            }
-        }
-    }
-
-    // --- Wheel spin (truck eq 2.8 + brake + rolling resistance) and transient slip. ---
+/// Wheel spin (truck eq 2.8 + brake + rolling resistance), transient slip, kingpin moment.
+#[inline(always)]
+fn wheels(
+    p: &Params,
+    inp: &Inputs,
+    x: &[f64],
+    fz: &[f64; 4],
+    ty: &Tyres,
+    dx: &mut [f64],
+    e: &mut Eval,
+) {
+    use idx::*;
     let tau = p.brake.hold_time_constant;
     for i in 0..4 {
         let k = corner_axle(i);
@@ -749,9 +783,9 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
         let tb = inp.brake_torque[i].max(0.0);
         let t_brake = (t_other + wp.inertia * om_w / tau).clamp(-tb, tb);
         dx[OMEGA + i] = (t_other - t_brake) / wp.inertia;
-        let (s, c) = dsc[i];
-        let vxw = c * vpx[i] + s * vpy[i];
-        let vyw = -s * vpx[i] + c * vpy[i];
+        let (s, c) = ty.dsc[i];
+        let vxw = c * ty.vpx[i] + s * ty.vpy[i];
+        let vyw = -s * ty.vpx[i] + c * ty.vpy[i];
         let (dk, da) = p.tyre[k].slip_rates_at(
             fz[i],
             x[KAPPA + i],
@@ -759,15 +793,19 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
             vxw,
             vyw,
             om_w * re,
-            forces[i].rho,
+            ty.forces[i].rho,
         );
         dx[KAPPA + i] = dk;
         dx[ALPHA + i] = da;
         // Kingpin moment: aligning moment plus the lateral force on the mechanical trail.
         e.kingpin[i] = e.mz[i] - p.steer.mechanical_trail * e.fy[i];
     }
+}
 
-    // --- Air-spring pipe air (truck eq 2.6). ---
+/// Air-spring pipe air (truck eq 2.6).
+#[inline(always)]
+fn air_springs(p: &Params, x: &[f64], xs: &[f64; 4], dx: &mut [f64]) {
+    use idx::*;
     for i in 0..4 {
         let s = &p.susp[corner_axle(i)].spring;
         if s.kind == SpringKind::Air {
@@ -778,6 +816,36 @@ pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e:
             dx[AIR_V + i] = 0.0;
         }
     }
+}
+
+/// Evaluates `dx = f(x)` and records forces in `e`, stage by stage: pose of the body,
+/// unsprung geometry per axle kind (`axle`), suspension forces and tyre loads, tyre forces,
+/// the body's equations, kinematics, unsprung dynamics, wheels and air springs. No
+/// allocation.
+pub fn eval(p: &Params, d: &Derived, inp: &Inputs, x: &[f64], dx: &mut [f64], e: &mut Eval) {
+    let s = pose(x);
+    let c = axle::corners(p, x);
+    let susp = suspension(p, d, inp, x, &s, &c, e);
+    let fz = tyre_loads(p, inp, &c, e);
+    let ty = tyres(p, d, inp, x, &s, &c, &fz, e);
+    let (acc, wv, vcg, cf) = body(p, d, inp, &s, &susp, &ty, e);
+    kinematics(&s, &acc, vcg, dx, e);
+    let loads = axle::CornerLoads {
+        fz: &fz,
+        fsusp: &susp.fsusp,
+        fjack: &cf.fjack,
+        fanti: &cf.fanti,
+        fxy: &cf.fxy,
+    };
+    let motion = axle::BodyMotion {
+        tilt: s.tilt,
+        om: s.om,
+        wv,
+        acc,
+    };
+    axle::dynamics(p, d, x, &c, &loads, &motion, dx);
+    wheels(p, inp, x, &fz, &ty, dx, e);
+    air_springs(p, x, &susp.xs, dx);
 }
 
 /// Velocity of the sprung CG in the yaw frame (world axes turned by the heading), from the
@@ -798,29 +866,6 @@ pub fn velocity_change(va: [f64; 3], yaw_a: f64, vb: [f64; 3], yaw_b: f64) -> f6
     let dy = s * vb[0] + c * vb[1] - va[1];
     let dz = vb[2] - va[2];
     (dx * dx + dy * dy + dz * dz).sqrt()
-}
-
-/// Vertical speeds of the wheel centres (solid axle: axle heave plus roll at the half track),
-/// as `eval` computes them.
-pub fn wheel_vertical_speeds(p: &Params, x: &[f64]) -> [f64; 4] {
-    use idx::*;
-    let mut s = [0.0; 4];
-    for k in 0..2 {
-        let (l, r) = (2 * k, 2 * k + 1);
-        match p.susp[k].kind {
-            SuspensionKind::Independent => {
-                s[l] = x[WU + l];
-                s[r] = x[WU + r];
-            }
-            SuspensionKind::SolidAxle => {
-                let ht = 0.5 * p.susp[k].track;
-                let roll = ht * small_sin_cos(x[ZU + r]).1 * x[WU + r];
-                s[l] = x[WU + l] + roll;
-                s[r] = x[WU + l] - roll;
-            }
-        }
-    }
-    s
 }
 
 /// Builds the derived quantities and the static-equilibrium state for `p` at speed
@@ -867,16 +912,9 @@ pub fn initialise(p: &Params, x: &mut [f64]) -> Result<Derived, String> {
         let ax = &p.susp[k];
         d.cx[i] = if k == 0 { a_s } else { -b_s };
         d.wy[i] = side(i) * 0.5 * ax.track;
-        d.sy[i] = match ax.kind {
-            SuspensionKind::Independent => d.wy[i],
-            SuspensionKind::SolidAxle => side(i) * 0.5 * ax.spring_track,
-        };
+        (d.sy[i], d.jack[i]) = axle::spring_y_and_jack(p, k, side(i), d.wy[i]);
         d.z_rc[i] = ax.roll_centre_height - h_s;
         d.z_wc[i] = rw[k] - h_s;
-        d.jack[i] = match ax.kind {
-            SuspensionKind::Independent => -side(i) * ax.roll_centre_height / (0.5 * ax.track),
-            SuspensionKind::SolidAxle => 0.0,
-        };
         let load = 0.5 * sprung_axle[k];
         if !(load > 0.0) {
             return Err(format!(
@@ -941,17 +979,7 @@ pub fn initialise(p: &Params, x: &mut [f64]) -> Result<Derived, String> {
     x[PITCH] = pitch;
     level_velocity(p, x);
     for k in 0..2 {
-        let (l_, r_) = (2 * k, 2 * k + 1);
-        match p.susp[k].kind {
-            SuspensionKind::Independent => {
-                x[ZU + l_] = d.zu_ref[l_];
-                x[ZU + r_] = d.zu_ref[r_];
-            }
-            SuspensionKind::SolidAxle => {
-                x[ZU + l_] = d.zu_ref[l_];
-                x[ZU + r_] = 0.0;
-            }
-        }
+        axle::set_design_state(p, &d, k, x);
     }
     for i in 0..4 {
         let k = corner_axle(i);
@@ -969,10 +997,7 @@ fn static_unknowns(p: &Params) -> Vec<(Vec<usize>, usize)> {
     let mut unknowns: Vec<(Vec<usize>, usize)> = vec![(vec![Z], W), (vec![PITCH], Q)];
     for k in 0..2 {
         let (l, r) = (2 * k, 2 * k + 1);
-        match p.susp[k].kind {
-            SuspensionKind::Independent => unknowns.push((vec![ZU + l, ZU + r], WU + l)),
-            SuspensionKind::SolidAxle => unknowns.push((vec![ZU + l], WU + l)),
-        }
+        unknowns.push(axle::static_unknown(p, k));
         if p.susp[k].spring.kind == SpringKind::Air {
             unknowns.push((vec![AIR_W + l, AIR_W + r], AIR_V + l));
         }
