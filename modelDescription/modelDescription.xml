@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{a062c65c-12d5-99e6-793c-99967b8b11d1}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{30a5863a-f1b0-9b25-9ff1-bed2fcc2260e}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Chassis" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -304,7 +304,7 @@
       <Real unit="s" min="1e-6" max="0.01" start="0.001"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="solver.rtol" valueReference="402" description="Relative tolerance of Dormand-Prince" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.rtol" valueReference="402" description="Relative tolerance of Dormand-Prince; the importer&apos;s tolerance (fmi2SetupExperiment) sets it unless it is set explicitly (the fixed-step rk2 and rk4 do not use it, and say so in the log)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.1" start="1e-6"/>
     </ScalarVariable>
     <!-- 31 -->

@@ -1,7 +1,7 @@
 //! `Chassis`: the vehicle of the `vehicle` crate as an `fmi2::model::Model`.
 //! This file maps FMI calls onto the vehicle; it holds no physics and no C types.
 
-use crate::simulation::Simulation;
+use crate::simulation::{InitError, Simulation};
 use crate::{units, variables};
 use fmi2::finite::first_non_finite;
 use fmi2::model::{
@@ -20,7 +20,8 @@ pub struct Chassis {
     pub resource_dir: Option<PathBuf>,
     /// Start time from fmi2SetupExperiment.
     pub start_time: f64,
-    /// Solver tolerance requested by the importer (fmi2SetupExperiment), if any.
+    /// The importer's tolerance (fmi2SetupExperiment with toleranceDefined): Dormand-Prince's
+    /// `solver.rtol` unless that is set explicitly (`preset_glue::prepare`).
     pub tolerance: Option<f64>,
     /// Preset, vehicle file, inertia estimate and calculated parameters.
     pub setup: crate::preset_glue::Setup,
@@ -92,11 +93,13 @@ impl Model for Chassis {
     fn evaluate(&mut self, set: &SetRecord, log: &mut dyn Log) -> Result<(), String> {
         // Preset, vehicle file, FMI-set values, estimate: docs/parameters.md.
         crate::preset_glue::prepare(self, set, log)?;
-        let problems = self.sim.validate();
-        if !problems.is_empty() {
-            return crate::preset_glue::fail_with(log, "invalid parameter(s)", problems);
+        match self.sim.initialise(self.start_time) {
+            Ok(()) => {}
+            Err(InitError::Parameters(problems)) => {
+                return crate::preset_glue::fail_with(log, "invalid parameter(s)", problems)
+            }
+            Err(InitError::Failed(m)) => return Err(m),
         }
-        self.sim.initialise(self.start_time)?;
         // A fixed step the fastest mode would grow at: fmi2Warning naming a stable step.
         if let Some(advice) = self.sim.vehicle.step_advice() {
             log.log(LogLevel::Warning, "logModel", &advice.to_string());

@@ -21,7 +21,7 @@ use fmi2::variable::{Accessor, Causality, EnumType, Initial, Variability, Variab
 use serde::{Deserialize, Serialize};
 use vehicle::derived::{characteristics, Characteristics};
 use vehicle::presets::Preset;
-use vehicle::Params;
+use vehicle::{Params, SolverKind};
 
 use crate::model::Chassis;
 use crate::variables::{fixed_param, real};
@@ -526,11 +526,11 @@ impl From<Vec<String>> for Problems {
 
 /// The vehicle parameters inside the FMU's model (the one place that knows the path).
 fn params(m: &Chassis) -> &Params {
-    &m.sim.vehicle.params
+    &m.sim.params
 }
 
 fn params_mut(m: &mut Chassis) -> &mut Params {
-    &mut m.sim.vehicle.params
+    &mut m.sim.params
 }
 
 /// A model with every start value.
@@ -585,6 +585,14 @@ pub fn prepare(m: &mut Chassis, set: &SetRecord, log: &mut dyn Log) -> Result<()
     if !problems.is_empty() {
         return fail(log, problems);
     }
+    if let Some(tolerance) = m.tolerance {
+        apply_tolerance(
+            params_mut(&mut work),
+            tolerance,
+            user_set("solver.rtol"),
+            log,
+        );
+    }
     // Whether the user or the vehicle file chose each axle's law (then a .tir file must not
     // override it).
     let law_chosen = ["tyre.front.law", "tyre.rear.law"]
@@ -628,6 +636,36 @@ pub fn prepare(m: &mut Chassis, set: &SetRecord, log: &mut dyn Log) -> Result<()
     }
     m.setup = work.setup;
     Ok(())
+}
+
+/// The importer's tolerance (fmi2SetupExperiment with toleranceDefined) is Dormand-Prince's
+/// relative tolerance `solver.rtol`, unless `solver.rtol` was set through FMI (the explicit
+/// parameter wins). The fixed-step solvers have no tolerance: the log says it is not used.
+fn apply_tolerance(p: &mut Params, tolerance: f64, rtol_set: bool, log: &mut dyn Log) {
+    let s = &mut p.solver;
+    let why = match s.kind {
+        SolverKind::DormandPrince if !rtol_set => {
+            // Its range is checked with every parameter's, by the message naming solver.rtol.
+            s.rtol = tolerance;
+            log.log(
+                LogLevel::Info,
+                "logModel",
+                &format!("solver.rtol = {tolerance:e}: the tolerance of fmi2SetupExperiment"),
+            );
+            return;
+        }
+        SolverKind::DormandPrince => format!("solver.rtol = {:e} is set explicitly", s.rtol),
+        SolverKind::Rk2 | SolverKind::Rk4 => format!(
+            "solver.kind = {} is a fixed-step method (solver.step = {} s); solver.kind = dormandPrince uses it as solver.rtol",
+            if s.kind == SolverKind::Rk2 { "rk2" } else { "rk4" },
+            s.step
+        ),
+    };
+    log.log(
+        LogLevel::Info,
+        "logModel",
+        &format!("the tolerance {tolerance:e} of fmi2SetupExperiment is not used: {why}"),
+    );
 }
 
 /// Reads each axle's `.tir` file into its MF 6.1 tyre. Naming a file selects the `mf61`

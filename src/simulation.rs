@@ -8,10 +8,16 @@
 
 use manoeuvre::{Feedback, Program, ProgramParams, Sample, SpeedPlant};
 use serde::{Deserialize, Serialize};
-use vehicle::{idx, Inputs, SimError, Vehicle};
+use std::sync::OnceLock;
+use vehicle::{idx, Inputs, Params, SimError, ValidParams, Vehicle};
 
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Simulation {
+    /// The vehicle's parameters as the importer and the setup leave them; the vehicle is
+    /// built from them by `initialise`.
+    pub params: Params,
+    /// The vehicle built by the last `initialise` (before the first one: the default
+    /// parameters' vehicle at rest, which no FMI call integrates or reads).
     pub vehicle: Vehicle,
     /// What the importer sets; the program's commands are added to these.
     pub external: Inputs,
@@ -34,10 +40,29 @@ pub struct Simulation {
 /// and far beyond it `t + h == t`: the time stops.
 const TIME_RESOLUTION: f64 = 1e-6;
 
+/// Why the simulation could not be initialised.
+#[derive(Debug)]
+pub enum InitError {
+    /// One message per bad parameter of the vehicle or the programs.
+    Parameters(Vec<String>),
+    /// Anything else (no static equilibrium, a start time beyond the model's limit).
+    Failed(String),
+}
+
+/// The default parameters' vehicle at rest, built once per process (a static solve).
+fn default_vehicle() -> &'static Vehicle {
+    static DEFAULT: OnceLock<Vehicle> = OnceLock::new();
+    DEFAULT.get_or_init(|| {
+        let p = ValidParams::new(Params::default()).expect("the default parameters are valid");
+        Vehicle::new(p, Inputs::default(), 0.0).expect("the default vehicle is balanced")
+    })
+}
+
 impl Simulation {
     pub fn new() -> Self {
         Self {
-            vehicle: Vehicle::new(vehicle::Params::default()),
+            params: Params::default(),
+            vehicle: default_vehicle().clone(),
             external: Inputs::default(),
             program_params: ProgramParams::default(),
             program: Program::default(),
@@ -49,7 +74,7 @@ impl Simulation {
 
     /// The largest |time| the model runs to with its internal step (see `TIME_RESOLUTION`).
     pub fn time_limit(&self) -> f64 {
-        self.vehicle.params.solver.step * TIME_RESOLUTION / f64::EPSILON
+        self.params.solver.step * TIME_RESOLUTION / f64::EPSILON
     }
 
     /// Why time `t` is one the model cannot run to (non-finite or beyond [`Self::time_limit`]),
@@ -64,12 +89,13 @@ impl Simulation {
     }
 
     /// Whether a restored simulation can continue: the vehicle's own check, then the
-    /// clocks and the grid, and once initialised the programs' parameters. (The caller
-    /// checks that inputs, programs and monitors hold finite numbers.)
+    /// clocks and the grid, and once initialised the programs' parameters and that the
+    /// vehicle is built from the parameters. (The caller checks that inputs, programs and
+    /// monitors hold finite numbers.)
     pub fn check_restored(&self, initialised: bool) -> Result<(), String> {
         self.vehicle.check_restored()?;
         let t = self.vehicle.time();
-        let h = self.vehicle.params.solver.step;
+        let h = self.vehicle.params().solver.step;
         for (name, x) in [("clock", self.clock), ("grid start", self.grid_start)] {
             if !x.is_finite() {
                 return Err(format!("{name} {x} is not finite"));
@@ -100,32 +126,33 @@ impl Simulation {
             if !problems.is_empty() {
                 return Err(problems.join("; "));
             }
+            if *self.vehicle.params() != self.params {
+                return Err("the vehicle is not built from the parameters".into());
+            }
         }
         Ok(())
     }
 
-    /// One message per unusable parameter of the vehicle or the programs.
-    pub fn validate(&self) -> Vec<String> {
-        let mut m = self.vehicle.validate();
-        m.extend(self.program_params.validate());
-        m
-    }
-
-    /// Static equilibrium at the initial speed, programs reset, monitors primed.
-    pub fn initialise(&mut self, t0: f64) -> Result<(), String> {
-        let problems = self.validate();
-        if !problems.is_empty() {
-            return Err(problems.join("; "));
+    /// Validates the parameters of the vehicle and the programs (once), builds the vehicle
+    /// at its static equilibrium at the initial speed, resets the programs and primes the
+    /// monitors. On error nothing changes.
+    pub fn initialise(&mut self, t0: f64) -> Result<(), InitError> {
+        let vehicle = ValidParams::new(self.params.clone());
+        let mut problems = vehicle.as_ref().err().cloned().unwrap_or_default();
+        problems.extend(self.program_params.validate());
+        let vehicle = match vehicle {
+            Ok(v) if problems.is_empty() => v,
+            _ => return Err(InitError::Parameters(problems)),
+        };
+        if let Some(why) = self.beyond_time_limit(t0) {
+            return Err(InitError::Failed(format!("start time {t0} s {why}")));
         }
-        self.vehicle.inputs = self.external.clone();
-        self.vehicle.initialise(t0)?;
+        self.vehicle =
+            Vehicle::new(vehicle, self.external.clone(), t0).map_err(InitError::Failed)?;
         self.program = Program::start(
             self.program_params.clone(),
-            self.vehicle.params.initial_speed,
+            self.vehicle.params().initial_speed,
         );
-        if let Some(why) = self.beyond_time_limit(t0) {
-            return Err(format!("start time {t0} s {why}"));
-        }
         self.grid_start = t0;
         self.grid_index = 0;
         self.clock = t0;
@@ -138,7 +165,7 @@ impl Simulation {
     }
 
     fn plant(&self) -> SpeedPlant {
-        let p = &self.vehicle.params;
+        let p = self.vehicle.params();
         SpeedPlant {
             mass: p.vehicle.mass,
             radius: [p.wheel[0].rolling_radius, p.wheel[1].rolling_radius],
@@ -160,7 +187,7 @@ impl Simulation {
     fn apply_commands(&mut self, t: f64) {
         let fb = self.feedback();
         let plant = self.plant();
-        let wheelbase = self.vehicle.params.vehicle.wheelbase;
+        let wheelbase = self.vehicle.params().vehicle.wheelbase;
         let c = self.program.commands(t, fb, &plant, wheelbase);
         let e = &self.external;
         let inp = &mut self.vehicle.inputs;
@@ -202,7 +229,7 @@ impl Simulation {
     /// stage (the vehicle reuses it while state, inputs and parameters are unchanged), and
     /// a communication point costs no extra evaluation.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
-        let h = self.vehicle.params.solver.step;
+        let h = self.vehicle.params().solver.step;
         // Grid points closer than this to t_end count as t_end (importers accumulate t += h).
         let eps = 1e-9 * h;
         // The importer may have changed the external inputs since the last call. After this,

@@ -201,11 +201,11 @@ fn enum_par(
     )
 }
 
-/// Reads and writes a vehicle parameter `m.sim.vehicle.params.<path>`.
+/// Reads and writes a vehicle parameter `m.sim.params.<path>`.
 macro_rules! p {
     ($vr:expr, $name:expr, $unit:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
-        par($vr, $name, $unit, $min, $max, $desc, |m| m.sim.vehicle.params.$($f)+, |m, v| {
-            m.sim.vehicle.params.$($f)+ = v;
+        par($vr, $name, $unit, $min, $max, $desc, |m| m.sim.params.$($f)+, |m, v| {
+            m.sim.params.$($f)+ = v;
             Ok(())
         })
     };
@@ -231,8 +231,8 @@ macro_rules! o {
 /// An Enumeration parameter backed by a Rust enum with 1-based discriminants.
 macro_rules! e {
     ($vr:expr, $name:expr, $ty:expr, $conv:ident, $desc:expr, $($f:tt)+) => {
-        enum_par($vr, $name, $ty, $desc, |m| m.sim.vehicle.params.$($f)+ as i32, |m, v| {
-            m.sim.vehicle.params.$($f)+ = $conv(v)?;
+        enum_par($vr, $name, $ty, $desc, |m| m.sim.params.$($f)+ as i32, |m, v| {
+            m.sim.params.$($f)+ = $conv(v)?;
             Ok(())
         })
     };
@@ -637,8 +637,8 @@ fn surface(v: i32) -> Result<Surface, String> {
 macro_rules! suspension {
     ($i:tt, $ax:literal, $b:expr) => {
         vec![
-            enum_par($b, concat!("susp.", $ax, ".kind"), &SUSPENSION_KIND, "Suspension architecture", |m| m.sim.vehicle.params.susp[$i].kind as i32, |m, v| {
-                m.sim.vehicle.params.susp[$i].kind = suspension_kind(v)?;
+            enum_par($b, concat!("susp.", $ax, ".kind"), &SUSPENSION_KIND, "Suspension architecture", |m| m.sim.params.susp[$i].kind as i32, |m, v| {
+                m.sim.params.susp[$i].kind = suspension_kind(v)?;
                 Ok(())
             }),
             p!($b + 1, concat!("susp.", $ax, ".track"), "m", 0.3, 4.0, "Track width, contact patch to contact patch", susp[$i].track),
@@ -667,9 +667,9 @@ macro_rules! suspension {
                 max: Some(vehicle::TABLE_POINTS as f64),
                 description: "Number of spring table points used",
                 accessor: Accessor::Integer {
-                    get: |m| m.sim.vehicle.params.susp[$i].spring.table_points as i32,
+                    get: |m| m.sim.params.susp[$i].spring.table_points as i32,
                     set: Some(|m, v| {
-                        m.sim.vehicle.params.susp[$i].spring.table_points = v.max(0) as usize;
+                        m.sim.params.susp[$i].spring.table_points = v.max(0) as usize;
                         Ok(())
                     }),
                 },
@@ -709,9 +709,9 @@ macro_rules! suspension {
                 max: None,
                 description: "Levelling valve: pressure set at initialisation to carry the static load at design height",
                 accessor: Accessor::Boolean {
-                    get: |m| m.sim.vehicle.params.susp[$i].spring.air.levelling,
+                    get: |m| m.sim.params.susp[$i].spring.air.levelling,
                     set: Some(|m, v| {
-                        m.sim.vehicle.params.susp[$i].spring.air.levelling = v;
+                        m.sim.params.susp[$i].spring.air.levelling = v;
                         Ok(())
                     }),
                 },
@@ -864,9 +864,9 @@ macro_rules! corner_params {
             concat!("tyre.", $cn, ".surface"),
             &SURFACE,
             "Road surface under the wheel (Burckhardt law)",
-            |m| surface_code(m.sim.vehicle.params.surface[$c]),
+            |m| surface_code(m.sim.params.surface[$c]),
             |m, v| {
-                m.sim.vehicle.params.surface[$c] = surface(v)?;
+                m.sim.params.surface[$c] = surface(v)?;
                 Ok(())
             },
         )]
@@ -910,7 +910,7 @@ fn build() -> Vec<Variable<M>> {
         // Solver and brake.
         e!(400, "solver.kind", &SOLVER_KIND, solver_kind, "Integrator", solver.kind),
         p!(401, "solver.step", "s", 1e-6, 0.01, "Internal step of the fixed-step integrators (rk2, rk4) and grid of the built-in manoeuvres", solver.step),
-        p!(402, "solver.rtol", "", 1e-12, 0.1, "Relative tolerance of Dormand-Prince", solver.rtol),
+        p!(402, "solver.rtol", "", 1e-12, 0.1, "Relative tolerance of Dormand-Prince; the importer's tolerance (fmi2SetupExperiment) sets it unless it is set explicitly (the fixed-step rk2 and rk4 do not use it, and say so in the log)", solver.rtol),
         p!(403, "solver.atol", "", 1e-15, 0.1, "Absolute tolerance of Dormand-Prince", solver.atol),
         p!(404, "solver.maxStep", "s", 1e-6, 0.1, "Largest Dormand-Prince step", solver.max_step),
         p!(410, "brake.holdTimeConstant", "s", 1e-4, 1.0, "Time constant with which a brake that can hold the wheel stops it", brake.hold_time_constant),

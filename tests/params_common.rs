@@ -44,8 +44,13 @@ pub struct Fmu {
 }
 
 impl Fmu {
-    /// Instantiated, experiment set up, in initialisation mode.
+    /// Instantiated, experiment set up (no tolerance), in initialisation mode.
     pub fn new() -> Fmu {
+        Fmu::with_tolerance(None)
+    }
+
+    /// As [`Fmu::new`], with the importer's tolerance of fmi2SetupExperiment.
+    pub fn with_tolerance(tolerance: Option<f64>) -> Fmu {
         let log = MemorySink::default();
         let uri = format!("file://{}/", resources().display());
         let guid = fmi2::guid::<Chassis>();
@@ -60,7 +65,18 @@ impl Fmu {
         assert!(!c.is_null(), "instantiate: {:?}", log.records());
         unsafe {
             assert_eq!(
-                api::fmi2SetupExperiment::<Chassis>(c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+                api::fmi2SetupExperiment::<Chassis>(
+                    c,
+                    if tolerance.is_some() {
+                        fmi2True
+                    } else {
+                        fmi2False
+                    },
+                    tolerance.unwrap_or(0.0),
+                    0.0,
+                    fmi2False,
+                    0.0
+                ),
                 fmi2OK
             );
             assert_eq!(api::fmi2EnterInitializationMode::<Chassis>(c), fmi2OK);

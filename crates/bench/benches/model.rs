@@ -13,11 +13,15 @@ fn turning(preset: Preset, solver: SolverKind) -> Vehicle {
     let mut p = preset.params();
     p.initial_speed = 22.35;
     p.solver.kind = solver;
-    let mut v = Vehicle::new(p);
-    v.inputs.steering_wheel_angle = 1.0;
-    if let Err(e) = v.initialise(0.0) {
-        panic!("{}: initialise: {e}", preset.name());
-    }
+    let inputs = vehicle::Inputs {
+        steering_wheel_angle: 1.0,
+        ..Default::default()
+    };
+    let valid = vehicle::ValidParams::new(p).expect("valid preset");
+    let mut v = match Vehicle::new(valid, inputs, 0.0) {
+        Ok(v) => v,
+        Err(e) => panic!("{}: initialise: {e}", preset.name()),
+    };
     if let Err(e) = v.advance_to(1.0) {
         panic!("{}: advance: {e}", preset.name());
     }

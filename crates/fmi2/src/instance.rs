@@ -77,7 +77,6 @@ pub struct Core<M> {
     pub state: State,
     pub start_time: f64,
     pub stop_time: Option<f64>,
-    pub tolerance: Option<f64>,
     pub last_successful_time: f64,
     /// The model said the simulation cannot go on (fmi2Terminated status).
     pub terminated: bool,
@@ -99,7 +98,6 @@ impl<M: Model> Core<M> {
             state: State::Instantiated,
             start_time: t,
             stop_time: None,
-            tolerance: None,
             last_successful_time: t,
             terminated: false,
             last_step_status: fmi2OK,
@@ -342,7 +340,6 @@ impl<M: Model> Instance<M> {
             .setup_experiment(tolerance, start_time, stop_time);
         self.core.start_time = start_time;
         self.core.stop_time = stop_time;
-        self.core.tolerance = tolerance;
         self.core.last_successful_time = self.core.model.time();
         self.core.dirty = true;
         fmi2OK

@@ -133,11 +133,6 @@ pub fn check<M: Model>(core: &Core<M>) -> Result<(), String> {
             core.last_successful_time
         ));
     }
-    if let Some(t) = core.tolerance {
-        if !(t.is_finite() && t > 0.0) {
-            return bad(&format!("tolerance {t} is not positive and finite"));
-        }
-    }
     if let Some(t) = core.stop_time {
         if !t.is_finite() {
             return bad(&format!("stop time {t} is not finite"));

@@ -320,7 +320,7 @@ fn an_edited_state_with_a_recomputed_checksum_is_refused_by_name() {
     let guid = fmi2::guid::<Toy>();
     let good: Core<Toy> = fmi2::state::deserialize(&serialise(&i, s), &guid).unwrap();
     type Edit = fn(&mut Core<Toy>);
-    let cases: [(Edit, &str); 7] = [
+    let cases: [(Edit, &str); 6] = [
         (|c| c.state = State::Fatal, "its instance state is Fatal"),
         (|c| c.model.time = f64::NAN, "model time NaN is not finite"),
         (|c| c.start_time = f64::INFINITY, "start time inf"),
@@ -332,7 +332,6 @@ fn an_edited_state_with_a_recomputed_checksum_is_refused_by_name() {
             |c| c.last_successful_time = 5.0,
             "last successful time 5 is after the model time",
         ),
-        (|c| c.tolerance = Some(-1.0), "tolerance -1"),
         (
             |c| c.last_step_status = fmi2Pending,
             "last step status fmi2Pending",

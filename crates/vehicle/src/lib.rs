@@ -2,8 +2,10 @@
 //! suspensions, wheel spin, tyre transient slip, air springs; plain Rust, no FMI types,
 //! no unsafe. Equations, states, sign conventions and choices: docs/model.md.
 //!
-//! Usage: `Vehicle::new(params)`, set `inputs`, `initialise(t0)`, then `advance_to(t)`
-//! repeatedly and read `out`. Inputs are held constant over each `advance_to` call.
+//! Usage: `Vehicle::new(params, inputs, t0)` validates the parameters and solves the static
+//! equilibrium (a `Vehicle` exists only for valid parameters), then set `inputs`, call
+//! `advance_to(t)` repeatedly and read `out`. Inputs are held constant over each
+//! `advance_to` call.
 
 #![forbid(unsafe_code)]
 // Per-corner arrays are indexed in parallel (state slots, parameters, outputs): index loops
@@ -33,8 +35,6 @@ use tyre::norm;
 /// Why `advance_to` stopped. The vehicle keeps the last good state and time.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum SimError {
-    /// `advance_to` before a successful `initialise`.
-    NotInitialised,
     /// `t_end` lies before the current time.
     TimeBackwards { time: f64, t_end: f64 },
     /// A state became NaN or infinite in the step after `time`.
@@ -83,7 +83,6 @@ impl SimError {
 impl std::fmt::Display for SimError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SimError::NotInitialised => write!(f, "vehicle not initialised"),
             SimError::TimeBackwards { time, t_end } => {
                 write!(f, "t_end {t_end} s lies before the model time {time} s")
             }
@@ -186,26 +185,49 @@ impl Motion {
     }
 }
 
-/// The vehicle: parameters, inputs, outputs, state and solver.
+/// Parameters that passed [`Params::validate`]: what a [`Vehicle`] is built from, so the
+/// checks run once however many layers pass the parameters on.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ValidParams(Params);
+
+impl ValidParams {
+    /// The parameters, or one message per bad parameter (FMI name, value and rule).
+    pub fn new(params: Params) -> Result<ValidParams, Vec<String>> {
+        let problems = params.validate();
+        if problems.is_empty() {
+            Ok(ValidParams(params))
+        } else {
+            Err(problems)
+        }
+    }
+}
+
+impl std::ops::Deref for ValidParams {
+    type Target = Params;
+    fn deref(&self) -> &Params {
+        &self.0
+    }
+}
+
+/// The vehicle: parameters, inputs, outputs, state and solver. Built only from valid
+/// parameters ([`Vehicle::new`]); the parameters cannot change afterwards (build a new
+/// vehicle instead), so the derived quantities and the static state always match them.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Vehicle {
-    /// Parameters. The static equilibrium and the derived quantities are computed from them
-    /// by `initialise`: after changing them, call `initialise` again.
-    pub params: Params,
+    params: Params,
     pub inputs: Inputs,
     pub out: Outputs,
     state: Vec<f64>,
     time: f64,
     derived: Derived,
-    initialised: bool,
     solver: Solver,
     #[serde(skip)]
     eval: model::Eval,
     /// `f(state)` from the last output refresh, with the inputs it was computed with (None
     /// once the state has changed or the vehicle was initialised): the first stage of the
     /// next `advance_to` when the inputs are unchanged, and a refresh that can be skipped.
-    /// The parameters are not part of the key: they only change before `initialise`, which
-    /// clears it (comparing them cost 5 % of a step).
+    /// The parameters are not part of the key: they never change (comparing them cost 5 %
+    /// of a step).
     #[serde(skip)]
     dx: Vec<f64>,
     #[serde(skip)]
@@ -213,50 +235,38 @@ pub struct Vehicle {
 }
 
 impl Vehicle {
-    pub fn new(params: Params) -> Vehicle {
-        let solver = Solver::from_params(&params.solver);
-        Vehicle {
-            params,
-            inputs: Inputs::default(),
-            out: Outputs::default(),
-            state: vec![0.0; N_STATES],
-            time: 0.0,
-            derived: Derived::default(),
-            initialised: false,
-            solver,
-            eval: model::Eval::default(),
-            dx: vec![0.0; N_STATES],
-            dx_for: None,
-        }
-    }
-
-    /// One message per bad parameter, naming its FMI name, value and rule.
-    pub fn validate(&self) -> Vec<String> {
-        self.params.validate()
-    }
-
-    /// Validates, solves the static equilibrium at `params.initial_speed` (spring preloads
-    /// and ride height such that a vehicle at rest stays at rest; wheel speeds matching the
-    /// speed), sets the time to `t0` and refreshes the outputs.
-    pub fn initialise(&mut self, t0: f64) -> Result<(), String> {
-        let msgs = self.validate();
-        if !msgs.is_empty() {
-            return Err(msgs.join("; "));
-        }
+    /// Solves the static equilibrium at `params.initial_speed` with `inputs` (spring
+    /// preloads and ride height such that a vehicle at rest stays at rest; wheel speeds
+    /// matching the speed), starts the clock at `t0` and refreshes the outputs. Errors name
+    /// the cause (a start time that is not finite, no static equilibrium).
+    pub fn new(params: ValidParams, inputs: Inputs, t0: f64) -> Result<Vehicle, String> {
+        let ValidParams(params) = params;
         if !t0.is_finite() {
             return Err(format!("start time {t0} must be finite"));
         }
         let mut x = vec![0.0; N_STATES];
-        self.derived = model::initialise(&self.params, &mut x)?;
-        model::refine_static(&self.params, &mut self.derived, &self.inputs, &mut x)?;
-        self.state = x;
-        self.time = t0;
-        self.dx_for = None;
-        self.eval = model::Eval::default();
-        self.solver = Solver::from_params(&self.params.solver);
-        self.initialised = true;
-        self.refresh_outputs();
-        Ok(())
+        let mut derived = model::initialise(&params, &mut x)?;
+        model::refine_static(&params, &mut derived, &inputs, &mut x)?;
+        let solver = Solver::from_params(&params.solver);
+        let mut v = Vehicle {
+            params,
+            inputs,
+            out: Outputs::default(),
+            state: x,
+            time: t0,
+            derived,
+            solver,
+            eval: model::Eval::default(),
+            dx: vec![0.0; N_STATES],
+            dx_for: None,
+        };
+        v.refresh_outputs();
+        Ok(v)
+    }
+
+    /// The parameters the vehicle was built from.
+    pub fn params(&self) -> &Params {
+        &self.params
     }
 
     /// Integrates to `t_end` with the selected solver (inputs held), then refreshes the
@@ -273,9 +283,6 @@ impl Vehicle {
     /// next step's inputs, then refreshing: that refresh is reused as the next step's first
     /// stage.
     pub fn integrate_to(&mut self, t_end: f64) -> Result<(), SimError> {
-        if !self.initialised {
-            return Err(SimError::NotInitialised);
-        }
         if !(t_end >= self.time) {
             return Err(SimError::TimeBackwards {
                 time: self.time,
@@ -379,13 +386,10 @@ impl Vehicle {
         }
     }
 
-    /// After `initialise`: `Some` when the fixed `solver.step` is outside the integrator's
-    /// stability region for the fastest mode estimated from the parameters (see
-    /// [`stability`]), with the step that would be stable.
+    /// `Some` when the fixed `solver.step` is outside the integrator's stability region for
+    /// the fastest mode estimated from the parameters (see [`stability`]), with the step
+    /// that would be stable.
     pub fn step_advice(&self) -> Option<stability::StepAdvice> {
-        if !self.initialised {
-            return None;
-        }
         stability::step_advice(&self.params, &self.derived)
     }
 
@@ -396,8 +400,8 @@ impl Vehicle {
 
     /// Whether a vehicle value that was not built by this crate (a restored FMU state) can
     /// be integrated: state of [`N_STATES`] finite numbers, finite time, a solver that is
-    /// the one its parameters select with a positive finite step, and, once `initialise`
-    /// ran, valid parameters. A message names the first problem.
+    /// the one its parameters select with a positive finite step, and valid parameters. A
+    /// message names the first problem.
     pub fn check_restored(&self) -> Result<(), String> {
         if self.state.len() != N_STATES {
             return Err(format!(
@@ -454,11 +458,9 @@ impl Vehicle {
                 ))
             }
         }
-        if self.initialised {
-            let problems = self.validate();
-            if !problems.is_empty() {
-                return Err(problems.join("; "));
-            }
+        let problems = self.params.validate();
+        if !problems.is_empty() {
+            return Err(problems.join("; "));
         }
         Ok(())
     }

@@ -2,7 +2,7 @@
 //! good state and time.
 mod common;
 
-use vehicle::{Params, SimError, SolverKind, Vehicle};
+use vehicle::{Params, SimError, SolverKind, ValidParams};
 
 #[test]
 fn validation_names_each_bad_parameter() {
@@ -11,8 +11,10 @@ fn validation_names_each_bad_parameter() {
     p.susp[1].spring.rate = f64::NAN;
     p.steer.ackermann = 1.5;
     p.vehicle.cg_to_front = 3.0;
-    let v = Vehicle::new(p.clone());
-    let msgs = v.validate();
+    let msgs = match ValidParams::new(p.clone()) {
+        Err(msgs) => msgs,
+        Ok(_) => panic!("bad parameters accepted"),
+    };
     for m in &msgs {
         println!("{m}");
     }
@@ -27,10 +29,8 @@ fn validation_names_each_bad_parameter() {
             "no message for {name}"
         );
     }
-    let mut v = Vehicle::new(p);
-    assert!(v.initialise(0.0).is_err());
-    assert_eq!(v.advance_to(1.0), Err(SimError::NotInitialised));
-    assert!(Vehicle::new(Params::default()).validate().is_empty());
+    assert_eq!(ValidParams::new(p.clone()).err(), Some(p.validate()));
+    assert!(ValidParams::new(Params::default()).is_ok());
 }
 
 #[test]
@@ -86,7 +86,7 @@ fn a_copied_vehicle_continues_identically() {
 }
 
 #[test]
-fn reinitialising_resets_state_and_outputs() {
+fn rebuilding_from_a_used_vehicles_parameters_resets_state_and_outputs() {
     let p = Params {
         initial_speed: 15.0,
         ..Default::default()
@@ -95,8 +95,7 @@ fn reinitialising_resets_state_and_outputs() {
     let fresh = v.out.clone();
     v.inputs.steering_wheel_angle = 0.5;
     v.advance_to(2.0).expect("run");
-    v.inputs.steering_wheel_angle = 0.0;
-    v.initialise(0.0).expect("again");
+    let mut v = common::init(v.params().clone());
     assert_eq!(v.time(), 0.0);
     assert_eq!(v.out, fresh);
     // A refresh with nothing changed leaves the outputs as they are.

@@ -83,8 +83,12 @@ fn steady_state(p: &Params, u: f64, ay_target: f64) -> (f64, f64) {
     p.initial_speed = u;
     let c = characteristics(&p);
     let delta = p.vehicle.wheelbase * ay_target / (u * u) + c.understeer_gradient * ay_target;
-    let mut v = Vehicle::new(p.clone());
-    v.initialise(0.0).expect("initialise");
+    let mut v = Vehicle::new(
+        vehicle::ValidParams::new(p.clone()).expect("valid"),
+        vehicle::Inputs::default(),
+        0.0,
+    )
+    .expect("initialise");
     v.inputs.steering_wheel_angle = delta * p.steer.ratio;
     let dt = 0.01;
     for n in 1..=800 {
@@ -117,8 +121,12 @@ fn truck_rear_air_springs_carry_the_rear_static_load_at_table2_pressure() {
     assert_eq!(p.susp[1].kind, SuspensionKind::SolidAxle);
     assert_eq!(p.susp[1].spring.kind, SpringKind::Air);
     let bag = (4.5e5 - p.susp[1].spring.air.atmospheric_pressure) * 0.025;
-    let mut v = Vehicle::new(p.clone());
-    v.initialise(0.0).expect("initialise");
+    let v = Vehicle::new(
+        vehicle::ValidParams::new(p.clone()).expect("valid"),
+        vehicle::Inputs::default(),
+        0.0,
+    )
+    .expect("initialise");
     let d = v.derived().clone();
     let g = p.vehicle.gravity;
     // The rear sprung load per side, as the model carries it.
@@ -165,8 +173,12 @@ fn derived_understeer_gradient_is_within_0_15_deg_per_g_of_a_steady_state_run() 
         let l = p.vehicle.wheelbase;
         let ay = 0.05 * G_STANDARD;
         let delta = l * ay / (u * u) + c.understeer_gradient * ay;
-        let mut v = Vehicle::new(p.clone());
-        v.initialise(0.0).expect("initialise");
+        let mut v = Vehicle::new(
+            vehicle::ValidParams::new(p.clone()).expect("valid"),
+            vehicle::Inputs::default(),
+            0.0,
+        )
+        .expect("initialise");
         v.inputs.steering_wheel_angle = delta * p.steer.ratio;
         for n in 1..=800 {
             hold_speed(&mut v, u);
@@ -202,8 +214,12 @@ fn every_preset_validates_and_drives_a_step_steer() {
             p.vehicle.cg_to_front,
             p.vehicle.cg_height
         );
-        let mut v = Vehicle::new(p.clone());
-        v.initialise(0.0).expect("initialise");
+        let mut v = Vehicle::new(
+            vehicle::ValidParams::new(p.clone()).expect("valid"),
+            vehicle::Inputs::default(),
+            0.0,
+        )
+        .expect("initialise");
         v.inputs.steering_wheel_angle = 0.02 * p.steer.ratio;
         for n in 1..=300 {
             v.advance_to(n as f64 * 0.01).expect("advance");

@@ -35,7 +35,7 @@ fn the_estimated_fastest_mode_is_the_jacobians() {
     let presets = Preset::ALL.iter().map(|p| (p.name(), p.params(), 0.3));
     for (name, p, tolerance) in stiff.chain(presets) {
         let v = common::init(p);
-        let est = vehicle::stability::fast_modes(&v.params, v.derived())
+        let est = vehicle::stability::fast_modes(v.params(), v.derived())
             .into_iter()
             .map(|m| m.lambda.norm())
             .fold(0.0, f64::max);
@@ -66,7 +66,7 @@ fn no_preset_gets_step_advice_at_any_speed() {
                     None,
                     "{} {kind:?} at {} m/s",
                     preset.name(),
-                    v.params.initial_speed
+                    v.params().initial_speed
                 );
             }
         }

@@ -21,7 +21,7 @@ fn nothing_moves_at_rest_then_drive_torque_accelerates_smoothly() {
 
     // 150 N m at each rear wheel.
     let torque = 150.0;
-    let p = v.params.clone();
+    let p = v.params().clone();
     let mut last_u = v.out.u;
     let mut min_du = f64::INFINITY;
     let mut max_slip: f64 = 0.0;

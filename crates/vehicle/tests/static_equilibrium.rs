@@ -96,10 +96,11 @@ fn every_preset_initialises_at_every_speed() {
             let mut p = preset.params();
             p.initial_speed = k as f64 * 0.25;
             let what = format!("{} at {} m/s", preset.name(), p.initial_speed);
-            let mut v = vehicle::Vehicle::new(p);
-            if let Err(e) = v.initialise(0.0) {
-                panic!("{what}: {e}");
-            }
+            let valid = vehicle::ValidParams::new(p).expect("valid");
+            let v = match vehicle::Vehicle::new(valid, vehicle::Inputs::default(), 0.0) {
+                Ok(v) => v,
+                Err(e) => panic!("{what}: {e}"),
+            };
             assert_static(&v, &what);
             count += 1;
         }

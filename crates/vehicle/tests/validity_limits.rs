@@ -17,8 +17,15 @@ fn steady_turn(limit: f64) -> (vehicle::Vehicle, f64) {
     v.inputs.steering_wheel_angle = 0.5;
     common::run(&mut v, 4.0, 0.01, |v| common::hold_speed(v, 20.0)).expect("settle");
     let ay = v.out.u * v.out.yaw_rate;
-    v.params.body_acceleration_limit = limit;
-    (v, ay)
+    // The same vehicle in the same state with the limit lowered (parameters are fixed once
+    // a vehicle is built).
+    let mut p = v.params().clone();
+    p.body_acceleration_limit = limit;
+    let valid = vehicle::ValidParams::new(p).expect("valid");
+    let mut w = vehicle::Vehicle::new(valid, v.inputs.clone(), v.time()).expect("rebuild");
+    w.set_state(v.state()).expect("state");
+    w.refresh_outputs();
+    (w, ay)
 }
 
 #[test]

@@ -30,9 +30,12 @@ pub fn linear_params() -> Params {
 }
 
 pub fn init(p: Params) -> Vehicle {
-    let mut v = Vehicle::new(p);
-    v.initialise(0.0).expect("initialise");
-    v
+    Vehicle::new(
+        vehicle::ValidParams::new(p).expect("valid"),
+        vehicle::Inputs::default(),
+        0.0,
+    )
+    .expect("initialise")
 }
 
 /// Runs to `t_end` in communication steps `dt`, calling `each` before every step.
