@@ -15,7 +15,8 @@ pub struct Chassis {
     pub resource_dir: Option<PathBuf>,
     /// Start time from fmi2SetupExperiment.
     pub start_time: f64,
-    /// Solver tolerance requested by the importer (fmi2SetupExperiment), if any.
+    /// The importer's tolerance (fmi2SetupExperiment with toleranceDefined): Dormand-Prince's
+    /// `solver.rtol` unless that is set explicitly (`setup::prepare`).
     pub tolerance: Option<f64>,
     /// Preset, vehicle file, inertia estimate and calculated parameters.
     pub setup: Setup,

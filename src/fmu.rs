@@ -3,7 +3,7 @@
 
 use crate::chassis::Chassis;
 use crate::setup::{self, Configurable, Setup};
-use crate::simulation::Simulation;
+use crate::simulation::{InitError, Simulation};
 use crate::{table, units};
 use fmi2::finite::first_non_finite;
 use fmi2::model::{
@@ -77,11 +77,13 @@ impl Model for Chassis {
     fn evaluate(&mut self, set: &SetRecord, log: &mut dyn Log) -> Result<(), String> {
         // Preset, vehicle file, FMI-set values, estimate: docs/parameters.md.
         setup::prepare(self, &Self::variables(), set, log)?;
-        let problems = self.sim.validate();
-        if !problems.is_empty() {
-            return setup::fail_with(log, "invalid parameter(s)", problems);
+        match self.sim.initialise(self.start_time) {
+            Ok(()) => {}
+            Err(InitError::Parameters(problems)) => {
+                return setup::fail_with(log, "invalid parameter(s)", problems)
+            }
+            Err(InitError::Failed(m)) => return Err(m),
         }
-        self.sim.initialise(self.start_time)?;
         // A fixed step the fastest mode would grow at: fmi2Warning naming a stable step.
         if let Some(advice) = self.sim.vehicle.step_advice() {
             log.log(LogLevel::Warning, "logModel", &advice.to_string());
@@ -132,11 +134,11 @@ impl Model for Chassis {
 
 impl Configurable for Chassis {
     fn params(&self) -> &vehicle::Params {
-        &self.sim.vehicle.params
+        &self.sim.params
     }
 
     fn params_mut(&mut self) -> &mut vehicle::Params {
-        &mut self.sim.vehicle.params
+        &mut self.sim.params
     }
 
     fn setup(&self) -> &Setup {
@@ -149,6 +151,10 @@ impl Configurable for Chassis {
 
     fn resource_dir(&self) -> Option<&Path> {
         self.resource_dir.as_deref()
+    }
+
+    fn tolerance(&self) -> Option<f64> {
+        self.tolerance
     }
 }
 

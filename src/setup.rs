@@ -21,7 +21,7 @@ use fmi2::variable::{Accessor, Causality, EnumType, Value, Variable};
 use serde::{Deserialize, Serialize};
 use vehicle::derived::{characteristics, Characteristics};
 use vehicle::presets::Preset;
-use vehicle::Params;
+use vehicle::{Params, SolverKind};
 
 use crate::vehicle_file::{self, Value as FileValue};
 use std::collections::HashMap;
@@ -34,6 +34,8 @@ pub trait Configurable: Model {
     fn setup(&self) -> &Setup;
     fn setup_mut(&mut self) -> &mut Setup;
     fn resource_dir(&self) -> Option<&Path>;
+    /// The importer's tolerance (fmi2SetupExperiment with toleranceDefined), if any.
+    fn tolerance(&self) -> Option<f64>;
 }
 
 /// Roof height of the default car, m: 0.55 m CG height / 0.39 (Allen Fig 8).
@@ -376,6 +378,14 @@ pub fn prepare<M: Configurable>(
     if !problems.is_empty() {
         return fail(log, problems);
     }
+    if let Some(tolerance) = m.tolerance() {
+        apply_tolerance(
+            work.params_mut(),
+            tolerance,
+            user_set("solver.rtol"),
+            log,
+        );
+    }
     // Whether the user or the vehicle file chose each axle's law (then a .tir file must not
     // override it).
     let law_chosen = ["tyre.front.law", "tyre.rear.law"]
@@ -426,6 +436,36 @@ pub fn prepare<M: Configurable>(
     }
     *m.setup_mut() = work.setup().clone();
     Ok(())
+}
+
+/// The importer's tolerance (fmi2SetupExperiment with toleranceDefined) is Dormand-Prince's
+/// relative tolerance `solver.rtol`, unless `solver.rtol` was set through FMI (the explicit
+/// parameter wins). The fixed-step solvers have no tolerance: the log says it is not used.
+fn apply_tolerance(p: &mut Params, tolerance: f64, rtol_set: bool, log: &mut dyn Log) {
+    let s = &mut p.solver;
+    let why = match s.kind {
+        SolverKind::DormandPrince if !rtol_set => {
+            // Its range is checked with every parameter's, by the message naming solver.rtol.
+            s.rtol = tolerance;
+            log.log(
+                LogLevel::Info,
+                "logModel",
+                &format!("solver.rtol = {tolerance:e}: the tolerance of fmi2SetupExperiment"),
+            );
+            return;
+        }
+        SolverKind::DormandPrince => format!("solver.rtol = {:e} is set explicitly", s.rtol),
+        SolverKind::Rk2 | SolverKind::Rk4 => format!(
+            "solver.kind = {} is a fixed-step method (solver.step = {} s); solver.kind = dormandPrince uses it as solver.rtol",
+            if s.kind == SolverKind::Rk2 { "rk2" } else { "rk4" },
+            s.step
+        ),
+    };
+    log.log(
+        LogLevel::Info,
+        "logModel",
+        &format!("the tolerance {tolerance:e} of fmi2SetupExperiment is not used: {why}"),
+    );
 }
 
 /// Reads each axle's `.tir` file into its MF 6.1 tyre. Naming a file selects the `mf61`

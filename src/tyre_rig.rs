@@ -48,7 +48,7 @@ impl TyreRig {
     /// The front axle's law at the rig's inputs, on the front left wheel, on that wheel's
     /// road surface (`tyre.fl.surface`), nominal friction.
     pub fn forces(&self, m: &Chassis) -> TyreForces {
-        let params = &m.sim.vehicle.params;
+        let params = &m.sim.params;
         params.tyre[0].forces_on(
             Side::Left,
             &TyreInput {
@@ -66,7 +66,7 @@ impl TyreRig {
     /// The front tyre law's nominal load ([`tyre::TyreParams::nominal_load`]); for a law
     /// without one (Burckhardt) the static load of a front wheel, `m g (L - a) / (2 L)`.
     pub fn nominal_load(m: &Chassis) -> f64 {
-        let p = &m.sim.vehicle.params;
+        let p = &m.sim.params;
         p.tyre[0].nominal_load().unwrap_or_else(|| {
             let v = &p.vehicle;
             v.mass * v.gravity * (v.wheelbase - v.cg_to_front) / (2.0 * v.wheelbase)

@@ -206,11 +206,11 @@ fn enum_par(
     )
 }
 
-/// Reads and writes a vehicle parameter `m.sim.vehicle.params.<path>`.
+/// Reads and writes a vehicle parameter `m.sim.params.<path>`.
 macro_rules! p {
     ($vr:expr, $name:expr, $unit:expr, $min:expr, $max:expr, $desc:expr, $($f:tt)+) => {
-        par($vr, $name, $unit, $min, $max, $desc, |m| m.sim.vehicle.params.$($f)+, |m, v| {
-            m.sim.vehicle.params.$($f)+ = v;
+        par($vr, $name, $unit, $min, $max, $desc, |m| m.sim.params.$($f)+, |m, v| {
+            m.sim.params.$($f)+ = v;
             Ok(())
         })
     };
@@ -236,8 +236,8 @@ macro_rules! o {
 /// An Enumeration parameter backed by a Rust enum of a physics crate (`enums::FmiEnum`).
 macro_rules! e {
     ($vr:expr, $name:expr, $ty:ty, $desc:expr, $($f:tt)+) => {
-        enum_par($vr, $name, <$ty>::enum_type(), $desc, |m| code(m.sim.vehicle.params.$($f)+), |m, v| {
-            m.sim.vehicle.params.$($f)+ = decode(v)?;
+        enum_par($vr, $name, <$ty>::enum_type(), $desc, |m| code(m.sim.params.$($f)+), |m, v| {
+            m.sim.params.$($f)+ = decode(v)?;
             Ok(())
         })
     };

@@ -9,8 +9,8 @@ use vehicle::{SpringKind, SuspensionKind};
 macro_rules! suspension {
     ($i:tt, $ax:literal, $b:expr) => {
         vec![
-            enum_par($b, concat!("susp.", $ax, ".kind"), SuspensionKind::enum_type(), "Suspension architecture", |m| code(m.sim.vehicle.params.susp[$i].kind), |m, v| {
-                m.sim.vehicle.params.susp[$i].kind = decode(v)?;
+            enum_par($b, concat!("susp.", $ax, ".kind"), SuspensionKind::enum_type(), "Suspension architecture", |m| code(m.sim.params.susp[$i].kind), |m, v| {
+                m.sim.params.susp[$i].kind = decode(v)?;
                 Ok(())
             }),
             p!($b + 1, concat!("susp.", $ax, ".track"), "m", 0.3, 4.0, "Track width, contact patch to contact patch", susp[$i].track),
@@ -39,9 +39,9 @@ macro_rules! suspension {
                 max: Some(vehicle::TABLE_POINTS as f64),
                 description: "Number of spring table points used",
                 accessor: Accessor::Integer {
-                    get: |m| m.sim.vehicle.params.susp[$i].spring.table_points as i32,
+                    get: |m| m.sim.params.susp[$i].spring.table_points as i32,
                     set: Some(|m, v| {
-                        m.sim.vehicle.params.susp[$i].spring.table_points = v.max(0) as usize;
+                        m.sim.params.susp[$i].spring.table_points = v.max(0) as usize;
                         Ok(())
                     }),
                 },
@@ -81,9 +81,9 @@ macro_rules! suspension {
                 max: None,
                 description: "Levelling valve: pressure set at initialisation to carry the static load at design height",
                 accessor: Accessor::Boolean {
-                    get: |m| m.sim.vehicle.params.susp[$i].spring.air.levelling,
+                    get: |m| m.sim.params.susp[$i].spring.air.levelling,
                     set: Some(|m, v| {
-                        m.sim.vehicle.params.susp[$i].spring.air.levelling = v;
+                        m.sim.params.susp[$i].spring.air.levelling = v;
                         Ok(())
                     }),
                 },

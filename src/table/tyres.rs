@@ -88,9 +88,9 @@ macro_rules! corner_params {
             concat!("tyre.", $cn, ".surface"),
             Surface::enum_type(),
             "Road surface under the wheel (Burckhardt law)",
-            |m| code(m.sim.vehicle.params.surface[$c]),
+            |m| code(m.sim.params.surface[$c]),
             |m, v| {
-                m.sim.vehicle.params.surface[$c] = decode(v)?;
+                m.sim.params.surface[$c] = decode(v)?;
                 Ok(())
             },
         )]
