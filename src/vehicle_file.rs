@@ -1,7 +1,7 @@
 //! Vehicle files: one flat JSON object whose keys are FMI parameter names, so the variable
 //! table is the schema (docs/parameters.md). Values are numbers (Real, Integer), strings
 //! (Enumeration item names, String) or `true`/`false` (Boolean); keys starting with `$`
-//! are comments. This module only reads and writes that syntax; `setup` gives the
+//! are comments. This module only reads that syntax (`fmu_package` writes the preset files); `setup` gives the
 //! keys their meaning.
 //!
 //! A small hand-written reader instead of serde_json: the format is a flat object of
@@ -280,31 +280,4 @@ pub fn parse(text: &str) -> Result<Vec<Entry>, String> {
         return r.fail("text after the closing '}'");
     }
     Ok(out)
-}
-
-/// Quotes `s` as a JSON string.
-pub fn quote(s: &str) -> String {
-    let mut out = String::with_capacity(s.len() + 2);
-    out.push('"');
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\t' => out.push_str("\\t"),
-            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
-}
-
-/// Writes `(key, JSON text of the value)` pairs as a vehicle file, one key per line.
-pub fn write(pairs: &[(String, String)]) -> String {
-    let body: Vec<String> = pairs
-        .iter()
-        .map(|(k, v)| format!("  {}: {v}", quote(k)))
-        .collect();
-    format!("{{\n{}\n}}\n", body.join(",\n"))
 }

@@ -3,6 +3,8 @@
 //! 1. Generates `modelDescription.xml` and the variable reference from the variable table
 //!    (the only place a variable is declared) and writes them to `modelDescription/` and
 //!    `docs/variables.md`, so a stale committed copy shows in `git diff` and in the tests.
+//!    It writes the preset vehicle files and their schema into `resources/vehicles/` too
+//!    (`fmu_package`).
 //! 2. Zips the FMU: `modelDescription.xml`, `binaries/linux64/Chassis.so`, `resources/`
 //!    (vehicle data files) and `documentation/index.html`.
 //!
@@ -107,6 +109,8 @@ fn run(opts: &Options) -> Result<(), String> {
         fs::write(md_dir.join("modelDescription.xml"), &xml).map_err(|e| e.to_string())?;
         fs::create_dir_all(root.join("docs")).map_err(|e| e.to_string())?;
         fs::write(root.join("docs").join("variables.md"), &reference).map_err(|e| e.to_string())?;
+        // Before `resources/` is zipped, so the FMU carries them.
+        fmu_package::write_vehicle_files(&root.join("resources").join("vehicles"))?;
     }
     let lib = fs::read(&opts.lib).map_err(|e| {
         format!("cannot read the shared library {}: {e} (build it first: cargo build --release -p chassis)", opts.lib.display())
