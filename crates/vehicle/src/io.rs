@@ -54,7 +54,7 @@ impl Default for Inputs {
 /// Outputs, refreshed after every `advance_to` (and by `refresh_outputs`).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
-    /// Model time, s [`time`].
+    /// Model time, s `time`.
     pub time: f64,
     /// Longitudinal acceleration `du/dt - v r` in body axes, m/s^2 `body.ax`.
     pub ax: f64,
