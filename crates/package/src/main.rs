@@ -3,6 +3,8 @@
 //! 1. Generates `modelDescription.xml` and the variable reference from the variable table
 //!    (the only place a variable is declared) and writes them to `modelDescription/` and
 //!    `docs/variables.md`, so a stale committed copy shows in `git diff` and in the tests.
+//!    It writes the preset vehicle files and their schema into `resources/vehicles/` too
+//!    (`fmu_package`).
 //! 2. Zips the FMU with `fmi2_package`: `modelDescription.xml`, `binaries/<platform>/`,
 //!    `resources/` (vehicle data files) and `documentation/index.html`.
 //!
@@ -56,6 +58,8 @@ fn run() -> Result<(), Error> {
             chassis::variable_reference_markdown(),
         )
         .map_err(io)?;
+        // Before `resources/` is zipped, so the FMU carries them.
+        fmu_package::write_vehicle_files(&root.join("resources").join("vehicles")).map_err(Error)?;
     }
     let out = root
         .join("fmu")
