@@ -412,6 +412,21 @@ pub static STEERING_KIND: EnumType = EnumType {
             "FMVSS 126 sine with dwell at the second peak",
         ),
         (7, "sineSweep", "sine with linearly rising frequency"),
+        (
+            8,
+            "nhtsaJTurn",
+            "NHTSA J-turn: to A at manoeuvre.rate, hold manoeuvre.holdTime, back to zero",
+        ),
+        (
+            9,
+            "pulse",
+            "ISO 7401 pulse: triangle to A and back over manoeuvre.pulseDuration",
+        ),
+        (
+            10,
+            "randomSteer",
+            "ISO 7401 random steer: RMS A over the sweep band and duration, from manoeuvre.seed",
+        ),
     ],
 };
 pub static SPEED_MODE: EnumType = EnumType {
@@ -569,7 +584,7 @@ const TYRE_LAWS: [LawKind; 4] = [
     LawKind::Mf61,
 ];
 const SOLVER_KINDS: [SolverKind; 3] = [SolverKind::Rk4, SolverKind::DormandPrince, SolverKind::Rk2];
-const STEERING_KINDS: [SteeringKind; 7] = [
+const STEERING_KINDS: [SteeringKind; 10] = [
     SteeringKind::External,
     SteeringKind::Step,
     SteeringKind::Ramp,
@@ -577,6 +592,9 @@ const STEERING_KINDS: [SteeringKind; 7] = [
     SteeringKind::Fishhook,
     SteeringKind::SineWithDwell,
     SteeringKind::SineSweep,
+    SteeringKind::NhtsaJTurn,
+    SteeringKind::Pulse,
+    SteeringKind::RandomSteer,
 ];
 const SPEED_MODES: [SpeedMode; 4] = [
     SpeedMode::External,
@@ -920,18 +938,20 @@ fn build() -> Vec<Variable<M>> {
             Ok(())
         }),
         pp!(501, "manoeuvre.startTime", "s", 0.0, 1e5, "Time the program starts", steering.start_time),
-        pp!(502, "manoeuvre.amplitude", "rad", -20.0, 20.0, "Steering-wheel amplitude, sign = first direction (positive left)", steering.amplitude),
-        pp!(503, "manoeuvre.rate", "rad/s", 1e-3, 100.0, "Steering-wheel rate of step, ramp and fishhook (NHTSA 720 deg/s)", steering.rate),
+        pp!(502, "manoeuvre.amplitude", "rad", -20.0, 20.0, "Steering-wheel amplitude, sign = first direction (positive left); random steer: RMS", steering.amplitude),
+        pp!(503, "manoeuvre.rate", "rad/s", 1e-3, 100.0, "Steering-wheel rate of step, ramp, fishhook (NHTSA 720 deg/s) and NHTSA J-turn (1000 deg/s)", steering.rate),
         pp!(504, "manoeuvre.tau", "s", 1e-3, 100.0, "J-turn time constant (truck eq 2.18)", steering.tau),
         pp!(505, "manoeuvre.dwellTime", "s", 0.0, 100.0, "Dwell: fishhook at the first peak, sine-with-dwell at the second (FMVSS 126: 0.5 s)", steering.dwell_time),
         pp!(506, "manoeuvre.rollRateThreshold", "rad/s", 0.0, 10.0, "Fishhook: end the dwell once |roll rate| falls below this (0 = fixed dwell)", steering.roll_rate_threshold),
-        pp!(507, "manoeuvre.holdTime", "s", 0.0, 100.0, "Fishhook hold at the second peak", steering.hold_time),
+        pp!(507, "manoeuvre.holdTime", "s", 0.0, 100.0, "Fishhook hold at the second peak; NHTSA J-turn hold at the amplitude", steering.hold_time),
         pp!(508, "manoeuvre.frequency", "Hz", 1e-3, 100.0, "Sine-with-dwell frequency (FMVSS 126: 0.7 Hz)", steering.frequency),
-        pp!(509, "manoeuvre.sweepStartFrequency", "Hz", 1e-3, 100.0, "Sine sweep start frequency", steering.sweep_start_frequency),
-        pp!(510, "manoeuvre.sweepEndFrequency", "Hz", 1e-3, 100.0, "Sine sweep end frequency", steering.sweep_end_frequency),
-        pp!(511, "manoeuvre.sweepDuration", "s", 1e-3, 1e5, "Sine sweep duration", steering.sweep_duration),
+        pp!(509, "manoeuvre.sweepStartFrequency", "Hz", 1e-3, 100.0, "Sine sweep and random steer start frequency", steering.sweep_start_frequency),
+        pp!(510, "manoeuvre.sweepEndFrequency", "Hz", 1e-3, 100.0, "Sine sweep and random steer end frequency", steering.sweep_end_frequency),
+        pp!(511, "manoeuvre.sweepDuration", "s", 1e-3, 1e5, "Sine sweep and random steer duration", steering.sweep_duration),
+        pp!(513, "manoeuvre.pulseDuration", "s", 1e-3, 100.0, "ISO 7401 pulse duration, base of the triangle (0.3-0.5 s)", steering.pulse_duration),
+        ipp!(514, "manoeuvre.seed", 0, i32::MAX, "Random steer seed (same seed, same steering)", steering.seed),
         real(512, "manoeuvre.endTime", Causality::CalculatedParameter, Variability::Fixed, Some(Initial::Calculated), "s", (None, None),
-             "Time the program and what is watched after it end (step, J-turn: 4 s after the steer; fishhook: 1 s after the return to zero; sine with dwell: 0.5 s after the 1.75 s criterion; sweep: 1 s after; ramp: at the end angle)",
+             "Time the program and what is watched after it end (step, J-turn, pulse: 4 s after the steer; fishhook, NHTSA J-turn: 1 s after the return to zero; sine with dwell: 0.5 s after the 1.75 s criterion; sweep, random steer: 1 s after; ramp: at the end angle)",
              |m| m.sim.program_params.steering.end_time(), None),
         // Speed control.
         enum_par(600, "speed.mode", &SPEED_MODE, "Speed control through wheel torques (added to the torque inputs)", |m| m.sim.program_params.speed.mode as i32, |m, v| {

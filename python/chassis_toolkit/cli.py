@@ -1,4 +1,4 @@
-"""Command line: `chassis simulate | handling | ride | study | info | compare | sweep | batch`.
+"""Command line: `chassis simulate | handling | ride | study | info | compare | sweep | batch | procedure`.
 
 Every bad input ends with `chassis: error: ...` on stderr and exit code 2; Ctrl-C with exit
 code 130. Output files are written whole or not at all (report.atomic)."""
@@ -9,6 +9,7 @@ from pathlib import Path
 
 from . import units
 from .batch_cli import add_commands
+from .procedure_cli import add_procedure_command
 from .fmu import ChassisFMU, ToolkitError
 from .report import plot_bode, plot_run, plot_transmissibility, write_csv, write_json
 from .simulate import MANOEUVRES, iso_class, simulate, vehicle_values
@@ -224,7 +225,8 @@ def build_parser():
     common(s, "50 mph", "smallSuv")
     s.add_argument("--manoeuvre", default="fishhook", help=f"one of {', '.join(MANOEUVRES)} (default fishhook)")
     s.add_argument("--amplitude", help="steering-wheel amplitude (ramp: end angle), deg or rad (default per "
-                   "manoeuvre; fishhook and sine-with-dwell: 6.5 x the angle for 0.3 g)")
+                   "manoeuvre; fishhook and sine-with-dwell: 6.5 A, nhtsa-j-turn: 8 A, A the angle for 0.3 g in the slowly "
+                   "increasing steer at 50 mph)")
     s.add_argument("--stop-time", help="end of the run, s (default: the FMU's manoeuvre.endTime, which covers the "
                    "manoeuvre and what is judged after it)")
     s.add_argument("--surface", help="road surface of Burckhardt tyres: dry, wet, ice (refused for other tyre laws)")
@@ -274,6 +276,7 @@ def build_parser():
     i.set_defaults(func=cmd_info)
 
     add_commands(sub)  # compare, sweep, batch
+    add_procedure_command(sub)
     return p
 
 

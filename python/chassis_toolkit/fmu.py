@@ -178,19 +178,21 @@ class ChassisFMU:
             raise ToolkitError(f"{name} = {x}{unit} is out of range [{lo}, {hi}]{unit}")
         return x
 
-    def run(self, start_values, stop_time, output, output_interval=1e-2, at_end=()):
+    def run(self, start_values, stop_time, output, output_interval=1e-2, at_end=(), input=None):
         """One simulation through fmpy; returns the fmpy result (structured array). What the
         FMU logged and whether it ended the run early are in `self.last_run`. `at_end`:
         variables read once, where the run ended, into `self.last_run.at_end` instead of at
         every output interval (a summary of a short run needs only the monitors' last values;
-        each recorded type costs fmpy a call per sample)."""
-        for name in [*output, *at_end]:
+        each recorded type costs fmpy a call per sample). `input`: fmpy's input signals, a
+        structured array of `time` and input names (a repeated time is a step)."""
+        for name in [*output, *at_end, *(input.dtype.names[1:] if input is not None else ())]:
             self.var(name)
         checked = {k: self.check_value(k, v) for k, v in start_values.items()}
         run = Run()
         try:
             res = self._simulate(run, at_end=tuple(at_end), start_values=checked, stop_time=stop_time,
-                                 output=list(output), output_interval=output_interval)
+                                 output=list(output), output_interval=output_interval,
+                                 **({"input": input} if input is not None else {}))
         except Exception as e:  # fmpy raises a plain Exception with the FMU's status
             why = run.reason()
             raise ToolkitError(f"the FMU stopped: {why or e}") from None

@@ -19,11 +19,12 @@ RAMP_RATE = math.radians(13.5)  # NHTSA slowly increasing steer, steering-wheel 
 STEADY_RATE = math.radians(3.0)  # quasi-steady ramp for the gradients
 
 
-def _ramp(fmu, base, rate=RAMP_RATE, stop=12.0):
-    # The ramp's end angle is where it stands at `stop`: the steer rises over the whole run.
+def _ramp(fmu, base, rate=RAMP_RATE, stop=12.0, direction=1.0):
+    # The ramp's end angle is where it stands at `stop`: the steer rises over the whole run
+    # (to the left, or to the right for direction -1).
     start = 1.0
     sv = {**base, "manoeuvre.kind": fmu.item("manoeuvre.kind", "ramp"), "manoeuvre.rate": rate,
-          "manoeuvre.amplitude": rate * (stop - start), "manoeuvre.startTime": start,
+          "manoeuvre.amplitude": direction * rate * (stop - start), "manoeuvre.startTime": start,
           "speed.mode": fmu.item("speed.mode", "hold")}
     return fmu.run(sv, stop, ["steer.appliedSteeringWheelAngle", "body.ay", "body.roll", "body.speed",
                               "body.yawRate", "body.sideslip"], 0.01)

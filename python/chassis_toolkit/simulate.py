@@ -42,6 +42,8 @@ ROADS = ("flat", "sine", "iso8608", "bump")
 ISO_CLASSES = "ABCDEFGH"
 # NHTSA fishhook and FMVSS 126: amplitude 6.5 times the steering-wheel angle A for 0.3 g.
 AMPLITUDE_FACTOR = 6.5
+# NHTSA J-turn: 8 times A.
+NHTSA_J_TURN_FACTOR = 8.0
 # FMVSS 126 S5.2 (49 CFR 571.126): yaw-rate ratios at 1.0 s and 1.75 s after completion of
 # steer, lateral displacement 1.07 s after the beginning of steer; the standard covers
 # vehicles of GVWR up to 4536 kg, the displacement limit is 1.83 m up to 3500 kg GVWR and
@@ -59,11 +61,14 @@ SWD_DWELL = 0.5
 @dataclass
 class Manoeuvre:
     kind: str            # Enumeration item of manoeuvre.kind
-    amplitude: float     # default steering-wheel amplitude (ramp: end angle), rad (None: 6.5 x A)
+    amplitude: float     # default steering-wheel amplitude (ramp: end angle), rad (None: `factor` x A)
     speed_mode: str      # Enumeration item of speed.mode
     description: str
     # The procedure's own settings of FMU parameters (a user's --param overrides them).
     settings: dict = field(default_factory=dict)
+    # Default amplitude as a multiple of A, the steering-wheel angle for 0.3 g in the slowly
+    # increasing steer at 50 mph (procedures.reference_angle), where `amplitude` is None.
+    factor: float = AMPLITUDE_FACTOR
 
 
 MANOEUVRES = {
@@ -75,6 +80,18 @@ MANOEUVRES = {
     "ramp": Manoeuvre("ramp", math.radians(270.0), "procedure", "slowly increasing steer at 13.5 deg/s (NHTSA) to an "
                       "end angle, 270 deg", {"manoeuvre.rate": math.radians(13.5)}),
     "sweep": Manoeuvre("sineSweep", math.radians(20.0), "procedure", "sine sweep 0.1-3 Hz over 20 s, 20 deg"),
+    # NHTSA J-turn (Forkenbrock 2002): 8 A at 1000 deg/s, coasting from the start of steer.
+    "nhtsa-j-turn": Manoeuvre("nhtsaJTurn", None, "procedure", "NHTSA J-turn, 1000 deg/s to 8 x delta(0.3 g), "
+                              "held 3 s", {"manoeuvre.rate": math.radians(1000.0), "manoeuvre.holdTime": 3.0},
+                              factor=NHTSA_J_TURN_FACTOR),
+    # ISO 7401 pulse: triangle of 0.4 s (the standard allows 0.3-0.5 s) at a held speed.
+    "pulse": Manoeuvre("pulse", math.radians(60.0), "procedure", "ISO 7401 pulse steer, triangle of 0.4 s, 60 deg",
+                       {"manoeuvre.pulseDuration": 0.4}),
+    # ISO 7401 random steer: the band the standard asks the response for (up to 2 Hz).
+    "random-steer": Manoeuvre("randomSteer", math.radians(10.0), "procedure", "ISO 7401 random steer, RMS 10 deg, "
+                              "0.1-2 Hz over 30 s", {"manoeuvre.sweepStartFrequency": 0.1,
+                                                     "manoeuvre.sweepEndFrequency": 2.0,
+                                                     "manoeuvre.sweepDuration": 30.0}),
 }
 
 
@@ -306,14 +323,16 @@ def check_surface(fmu, sv, surface):
 
 def simulate(vehicle="smallSuv", manoeuvre="fishhook", speed=50 * 0.44704, amplitude=None, params=None,
              surface=None, road=None, friction=None, fmu=None, output_interval=1e-2, progress=False,
-             stop_time=None, gvwr=None, record=None):
+             stop_time=None, gvwr=None, record=None, reference=None):
     """Run `manoeuvre` on `vehicle` (preset or file) at `speed` (m/s). `amplitude` (rad;
     ramp: end angle) defaults per manoeuvre (fishhook and sine-with-dwell: 6.5 x the
     steering-wheel angle for 0.3 g, found by a slowly increasing steer run). `params`: any
     FMU parameter {name: value}; it always wins over the toolkit's defaults. The run ends at
     the FMU's `manoeuvre.endTime` unless `stop_time` (s) is given. `gvwr` (kg) selects the
     FMVSS 126 limits (default: the vehicle mass). `record`: the outputs recorded besides the
-    monitors (default RECORD). Returns (fmpy result, Summary)."""
+    monitors (default RECORD). `reference` (rad): A, the steering-wheel angle for 0.3 g,
+    when already known (default: the slowly increasing steer at 50 mph, run when needed).
+    Returns (fmpy result, Summary)."""
     fmu = fmu if isinstance(fmu, ChassisFMU) else ChassisFMU(fmu)
     if manoeuvre not in MANOEUVRES:
         raise ToolkitError(f"unknown manoeuvre '{manoeuvre}' (available: {', '.join(MANOEUVRES)})")
@@ -327,12 +346,14 @@ def simulate(vehicle="smallSuv", manoeuvre="fishhook", speed=50 * 0.44704, ampli
             **conditions(fmu, surface, road, friction)}
     base.update({k: v for k, v in params.items() if k != "vehicle.file"})
     check_surface(fmu, base, surface)
-    reference = None  # steering-wheel angle A for 0.3 g, when it was needed
-    if m.kind == "sineWithDwell" or (amplitude is None and "manoeuvre.amplitude" not in params and m.amplitude is None):
-        from .handling import steer_for_ay
-        reference = steer_for_ay(fmu, {k: v for k, v in base.items() if not k.startswith("manoeuvre.")}, 0.3 * G)
+    # The steering-wheel angle A for 0.3 g, when it is needed: NHTSA fixes it from the slowly
+    # increasing steer at 50 mph, whatever the speed of the manoeuvre.
+    if reference is None and (m.kind == "sineWithDwell" or (amplitude is None and "manoeuvre.amplitude" not in params
+                                                            and m.amplitude is None)):
+        from .procedures import reference_angle
+        reference = reference_angle(fmu, base)
     if amplitude is None:
-        amplitude = m.amplitude if m.amplitude is not None else AMPLITUDE_FACTOR * reference
+        amplitude = m.amplitude if m.amplitude is not None else m.factor * reference
     sv = {"speed.mode": fmu.item("speed.mode", m.speed_mode), **base, "manoeuvre.kind": fmu.item("manoeuvre.kind", m.kind),
           **m.settings, "manoeuvre.amplitude": amplitude, **{k: v for k, v in params.items() if k != "vehicle.file"}}
     if stop_time is None:
@@ -463,7 +484,7 @@ def swd_verdict(s, res, case, t_end):
     if a:
         notes.append(f"amplitude {abs(s.amplitude_deg) / a:.2f} A, A = {a:.1f} deg for 0.3 g; the standard's series "
                      "(S7.9) steps from 1.5 A by 0.5 A to the larger of 6.5 A and 270 deg (at most 300 deg), in both "
-                     "directions: this is one run of it")
+                     "directions: this is one run of it (chassis procedure fmvss126 runs the series)")
     off = []
     if not SWD_SPEED_KMH[0] <= s.speed_kmh <= SWD_SPEED_KMH[1]:
         off.append(f"speed {s.speed_kmh:.1f} km/h (80 +- 2 km/h)")

@@ -125,7 +125,7 @@ fn lead_in(x: f64) -> (f64, f64) {
 
 /// splitmix64: a small, fixed pseudo-random generator so a seed gives the same road on
 /// every machine and every run.
-fn splitmix(state: &mut u64) -> u64 {
+pub(crate) fn splitmix(state: &mut u64) -> u64 {
     *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
     let mut z = *state;
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);

@@ -22,18 +22,23 @@ pub enum SpeedMode {
 
 impl SpeedMode {
     /// The mode a test procedure prescribes for a steering program. NHTSA's fishhook
-    /// (Forkenbrock 2002) and FMVSS 126's sine with dwell release the throttle when the
-    /// steering starts, and the truck paper's J-turn, an open-loop steer of the same kind,
-    /// is driven the same way: the car coasts through the steering. The step (ISO 7401),
-    /// the slowly increasing steer (ISO 4138 constant speed) and the sweep are measured at
-    /// a held speed. Without a built-in program the torques are the inputs' only.
+    /// (Forkenbrock 2002), NHTSA's J-turn and FMVSS 126's sine with dwell release the
+    /// throttle when the steering starts, and the truck paper's J-turn, an open-loop steer
+    /// of the same kind, is driven the same way: the car coasts through the steering. The
+    /// step, pulse and random steer (ISO 7401), the slowly increasing steer (ISO 4138
+    /// constant speed) and the sweep are measured at a held speed. Without a built-in program the torques are the inputs' only.
     pub fn for_program(kind: SteeringKind) -> SpeedMode {
         match kind {
             SteeringKind::External => SpeedMode::External,
-            SteeringKind::Fishhook | SteeringKind::SineWithDwell | SteeringKind::JTurn => {
-                SpeedMode::ReleaseAtStart
-            }
-            SteeringKind::Step | SteeringKind::Ramp | SteeringKind::SineSweep => SpeedMode::Hold,
+            SteeringKind::Fishhook
+            | SteeringKind::SineWithDwell
+            | SteeringKind::JTurn
+            | SteeringKind::NhtsaJTurn => SpeedMode::ReleaseAtStart,
+            SteeringKind::Step
+            | SteeringKind::Ramp
+            | SteeringKind::SineSweep
+            | SteeringKind::Pulse
+            | SteeringKind::RandomSteer => SpeedMode::Hold,
         }
     }
 }

@@ -25,7 +25,23 @@ pub enum SteeringKind {
     /// Sine sweep with frequency rising linearly from `sweep_start_frequency` to
     /// `sweep_end_frequency` over `sweep_duration`.
     SineSweep = 7,
+    /// NHTSA J-turn (Forkenbrock 2002): to `amplitude` at `rate` (NHTSA: 1000 deg/s, 8 times
+    /// the steering-wheel angle for 0.3 g), hold `hold_time`, back to zero at `rate`.
+    /// Distinct from [`SteeringKind::JTurn`], the truck paper's exponential.
+    NhtsaJTurn = 8,
+    /// ISO 7401 pulse steer: a triangular pulse from zero to `amplitude` and back to zero
+    /// over `pulse_duration` (ISO 7401: 0.3-0.5 s).
+    Pulse = 9,
+    /// ISO 7401 random steer: band-limited random steering of RMS `amplitude` between
+    /// `sweep_start_frequency` and `sweep_end_frequency` over `sweep_duration`, from `seed`.
+    RandomSteer = 10,
 }
+
+/// Number of sines of the random steer ([`SteeringKind::RandomSteer`]).
+pub const RANDOM_HARMONICS: usize = 64;
+/// Fade-in and fade-out of the random steer, s: a raised cosine, so the steering starts and
+/// ends at zero (a sum of random-phase sines is not zero at its start).
+pub const RANDOM_FADE: f64 = 1.0;
 
 /// Time the response is watched after a step or J-turn steer is complete, s.
 pub const SETTLE: f64 = 4.0;
@@ -64,6 +80,19 @@ pub struct SteeringParams {
     pub sweep_end_frequency: f64,
     /// Sweep duration, s [`manoeuvre.sweepDuration`]. Default 20.
     pub sweep_duration: f64,
+    /// ISO 7401 pulse duration, base of the triangle, s [`manoeuvre.pulseDuration`].
+    /// Default 0.4 (ISO 7401: 0.3-0.5 s).
+    pub pulse_duration: f64,
+    /// Seed of the random steer's phases [`manoeuvre.seed`]. Default 1.
+    pub seed: i32,
+}
+
+fn default_pulse_duration() -> f64 {
+    0.4
+}
+
+fn default_seed() -> i32 {
+    1
 }
 
 impl Default for SteeringParams {
@@ -81,6 +110,8 @@ impl Default for SteeringParams {
             sweep_start_frequency: 0.1,
             sweep_end_frequency: 3.0,
             sweep_duration: 20.0,
+            pulse_duration: default_pulse_duration(),
+            seed: default_seed(),
         }
     }
 }
@@ -100,6 +131,10 @@ impl SteeringParams {
         pos("manoeuvre.sweepStartFrequency", self.sweep_start_frequency);
         pos("manoeuvre.sweepEndFrequency", self.sweep_end_frequency);
         pos("manoeuvre.sweepDuration", self.sweep_duration);
+        pos("manoeuvre.pulseDuration", self.pulse_duration);
+        if self.seed < 0 {
+            m.push(format!("manoeuvre.seed = {}: must be >= 0", self.seed));
+        }
         for (name, v) in [
             ("manoeuvre.dwellTime", self.dwell_time),
             ("manoeuvre.holdTime", self.hold_time),
@@ -130,7 +165,9 @@ impl SteeringParams {
     ///   then 1 s;
     /// - sine with dwell: the last FMVSS 126 criterion, 1.75 s after completion of steer,
     ///   then 0.5 s;
-    /// - sine sweep: the sweep, then 1 s;
+    /// - sine sweep and random steer: the steering, then 1 s;
+    /// - NHTSA J-turn: back to zero, then 1 s;
+    /// - pulse: the pulse, then [`SETTLE`];
     /// - external: the start time (no program).
     pub fn end_time(&self) -> f64 {
         let t_a = self.amplitude.abs() / self.rate;
@@ -148,7 +185,9 @@ impl SteeringParams {
                         + crate::monitor::SWD_AFTER_COMPLETION[1]
                         + 0.5
                 }
-                SteeringKind::SineSweep => self.sweep_duration + 1.0,
+                SteeringKind::SineSweep | SteeringKind::RandomSteer => self.sweep_duration + 1.0,
+                SteeringKind::NhtsaJTurn => 2.0 * t_a + self.hold_time + 1.0,
+                SteeringKind::Pulse => self.pulse_duration + SETTLE,
             }
     }
 
@@ -157,7 +196,8 @@ impl SteeringParams {
     pub fn steer_duration(&self) -> Option<f64> {
         match self.kind {
             SteeringKind::SineWithDwell => Some(1.0 / self.frequency + self.dwell_time),
-            SteeringKind::SineSweep => Some(self.sweep_duration),
+            SteeringKind::SineSweep | SteeringKind::RandomSteer => Some(self.sweep_duration),
+            SteeringKind::Pulse => Some(self.pulse_duration),
             _ => None,
         }
     }
@@ -205,7 +245,65 @@ impl SteeringParams {
                     (self.sweep_end_frequency - self.sweep_start_frequency) / self.sweep_duration;
                 a * (2.0 * PI * (self.sweep_start_frequency * tau + 0.5 * k * tau * tau)).sin()
             }
+            SteeringKind::NhtsaJTurn => {
+                let t_up = a.abs() / self.rate;
+                if tau < t_up + self.hold_time {
+                    ramp_to(0.0, a, self.rate, tau)
+                } else {
+                    ramp_to(a, 0.0, self.rate, tau - t_up - self.hold_time)
+                }
+            }
+            SteeringKind::Pulse => {
+                // Triangle: up to A at half the duration, back to zero at its end.
+                let half = 0.5 * self.pulse_duration;
+                if tau >= self.pulse_duration {
+                    0.0
+                } else {
+                    a * (1.0 - (tau - half).abs() / half)
+                }
+            }
+            SteeringKind::RandomSteer => self.random_steer(tau),
         }
+    }
+
+    /// Frequencies (Hz), amplitudes (rad) and phases (rad) of the random steer's sines:
+    /// equally spaced over the band, equal amplitudes `A sqrt(2 / N)` (so the RMS is |A|),
+    /// phases uniform from `seed` (the same seed, the same steering on every machine).
+    pub fn random_harmonics(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+        let n = RANDOM_HARMONICS as f64;
+        let df = (self.sweep_end_frequency - self.sweep_start_frequency) / n;
+        let amp = self.amplitude * (2.0 / n).sqrt();
+        let mut rng = (self.seed as u64) ^ 0x5DEE_CE66_D1CE_5EED;
+        (0..RANDOM_HARMONICS).map(move |i| {
+            let phase =
+                2.0 * PI * (crate::road::splitmix(&mut rng) >> 11) as f64 / (1u64 << 53) as f64;
+            (
+                self.sweep_start_frequency + (i as f64 + 0.5) * df,
+                amp,
+                phase,
+            )
+        })
+    }
+
+    /// Random steer at `tau` after the start: the sum of the sines, faded in and out over
+    /// [`RANDOM_FADE`] (a raised cosine) so it starts and ends at zero.
+    fn random_steer(&self, tau: f64) -> f64 {
+        let t_end = self.sweep_duration;
+        if tau >= t_end {
+            return 0.0;
+        }
+        let fade = RANDOM_FADE.min(0.5 * t_end);
+        let edge = tau.min(t_end - tau);
+        let w = if edge >= fade {
+            1.0
+        } else {
+            0.5 * (1.0 - (PI * edge / fade).cos())
+        };
+        let sum: f64 = self
+            .random_harmonics()
+            .map(|(f, amp, phase)| amp * (2.0 * PI * f * tau + phase).sin())
+            .sum();
+        w * sum
     }
 
     fn fishhook(&self, tau: f64, roll_rate: f64, state: &mut SteeringState) -> f64 {

@@ -385,3 +385,103 @@ fn iso_8608_road_fades_in_from_zero_height_under_every_wheel() {
         );
     }
 }
+
+#[test]
+fn nhtsa_j_turn_steps_at_the_rate_holds_and_returns() {
+    // NHTSA J-turn (Forkenbrock 2002): 8 x the angle for 0.3 g at 1000 deg/s.
+    let a = 8.0 * 18f64.to_radians();
+    let rate = 1000f64.to_radians();
+    let p = SteeringParams {
+        amplitude: -a,
+        rate,
+        start_time: 1.0,
+        hold_time: 3.0,
+        ..program(SteeringKind::NhtsaJTurn)
+    };
+    let t_up = a / rate;
+    assert_eq!(angle(&p, 0.999), 0.0);
+    assert!((angle(&p, 1.0 + 0.5 * t_up) + 0.5 * a).abs() < 1e-12);
+    assert!((angle(&p, 1.0 + t_up + 1e-9) + a).abs() < 1e-9);
+    assert!((angle(&p, 1.0 + t_up + 2.99) + a).abs() < 1e-12);
+    // Unwinds at the same rate and is back at zero at the end time less 1 s.
+    let t_back = 1.0 + t_up + 3.0;
+    assert!((angle(&p, t_back + 0.5 * t_up) + 0.5 * a).abs() < 1e-12);
+    assert_eq!(angle(&p, t_back + t_up + 1e-9), 0.0);
+    assert!((p.end_time() - (t_back + t_up + 1.0)).abs() < 1e-12);
+}
+
+#[test]
+fn iso_7401_pulse_is_a_triangle_of_its_duration() {
+    let p = SteeringParams {
+        amplitude: 0.6,
+        start_time: 2.0,
+        pulse_duration: 0.4,
+        ..program(SteeringKind::Pulse)
+    };
+    assert_eq!(angle(&p, 1.99), 0.0);
+    assert!((angle(&p, 2.1) - 0.3).abs() < 1e-12);
+    assert!((angle(&p, 2.2) - 0.6).abs() < 1e-12);
+    assert!((angle(&p, 2.3) - 0.3).abs() < 1e-12);
+    assert!(angle(&p, 2.4).abs() < 1e-12);
+    assert_eq!(angle(&p, 2.41), 0.0);
+    // Its area is A d / 2 (trapezoidal rule, exact for a piecewise-linear signal on the knots).
+    let h = 1e-4;
+    let area: f64 = (0..10_000)
+        .map(|k| angle(&p, 1.9 + (k as f64 + 0.5) * h) * h)
+        .sum();
+    assert!((area - 0.6 * 0.4 / 2.0).abs() < 1e-6, "{area}");
+    assert!((p.end_time() - (2.4 + 4.0)).abs() < 1e-12);
+}
+
+#[test]
+fn random_steer_has_its_rms_band_and_seed() {
+    let p = SteeringParams {
+        amplitude: 0.1,
+        start_time: 0.0,
+        sweep_start_frequency: 0.2,
+        sweep_end_frequency: 2.0,
+        sweep_duration: 60.0,
+        seed: 7,
+        ..program(SteeringKind::RandomSteer)
+    };
+    let h = 0.005;
+    let x: Vec<f64> = (0..12_000).map(|k| angle(&p, k as f64 * h)).collect();
+    // Starts and ends at zero (the fade), RMS |A| between the fades.
+    assert_eq!(x[0], 0.0);
+    assert!(angle(&p, 60.0 - 1e-6).abs() < 1e-6);
+    let mid = &x[400..11_600];
+    let rms = (mid.iter().map(|v| v * v).sum::<f64>() / mid.len() as f64).sqrt();
+    assert!((rms - 0.1).abs() < 0.005, "rms {rms}");
+    // Every sine lies in the band; no power outside it (DFT at 3 Hz and at 0.1 Hz).
+    for (f, amp, _) in p.random_harmonics() {
+        assert!((0.2..=2.0).contains(&f) && (amp - 0.1 * (2.0 / 64f64).sqrt()).abs() < 1e-15);
+    }
+    let power = |f: f64| {
+        let (mut c, mut s) = (0.0, 0.0);
+        for (k, v) in mid.iter().enumerate() {
+            let w = 2.0 * PI * f * (k as f64 + 400.0) * h;
+            c += v * w.cos();
+            s += v * w.sin();
+        }
+        (c * c + s * s).sqrt() * 2.0 / mid.len() as f64
+    };
+    let inside = p
+        .random_harmonics()
+        .nth(10)
+        .map(|(f, _, _)| f)
+        .expect("harmonic");
+    assert!(power(inside) > 0.01, "{}", power(inside));
+    assert!(
+        power(3.0) < 0.002 && power(0.05) < 0.005,
+        "{} {}",
+        power(3.0),
+        power(0.05)
+    );
+    // The same seed gives the same steering; another seed another.
+    let q = SteeringParams {
+        seed: 8,
+        ..p.clone()
+    };
+    assert_eq!(angle(&p, 12.345), angle(&p.clone(), 12.345));
+    assert!((angle(&p, 12.345) - angle(&q, 12.345)).abs() > 1e-6);
+}

@@ -1,0 +1,475 @@
+"""Test procedures over the FMU, each with the quantities its defining document asks for.
+
+- SAE J266 / NHTSA slowly increasing steer (`slowly_increasing_steer`): the steering-wheel
+  angle A for 0.3 g at 50 mph, which fixes the amplitudes of the NHTSA fishhook (6.5 A),
+  NHTSA's J-turn (8 A) and the FMVSS 126 sine with dwell (1.5 A to 6.5 A);
+- FMVSS 126's amplitude series (`fmvss126_amplitudes`, `fmvss126`), each run judged by the
+  toolkit's FMVSS 126 verdict (`simulate.swd_verdict`);
+- ISO 7975 braking in a turn (`braking_in_turn`) and ISO 14512 split-mu straight-line
+  braking (`split_mu`): steering held, brake torques through the FMU's inputs (fmpy `input`);
+- the frequency response from an ISO 7401 pulse or random steer (`frequency_response`).
+
+The built-in steering programs (`manoeuvre.kind`: `nhtsaJTurn`, `pulse`, `randomSteer`, and
+the older ones) are run through `simulate`; this module holds what is not a single run of
+one program."""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+import math
+
+import numpy as np
+
+from .fmu import ToolkitError
+from .handling import RAMP_RATE, _ramp
+from .simulate import AMPLITUDE_FACTOR, NHTSA_J_TURN_FACTOR
+
+G = 9.80665
+MPH = 0.44704
+# NHTSA fixes A from the slowly increasing steer at 50 mph (FMVSS 126 S7.6: 80 +- 2 km/h),
+# at a constant speed, steering at 13.5 deg/s.
+REFERENCE_SPEED = 50 * MPH
+REFERENCE_AY = 0.3 * G
+# The linear regression of a_y on the steering-wheel angle that gives A is taken over
+# 0.1-0.375 g (NHTSA's laboratory test procedure for FMVSS 126); A is rounded to 0.1 deg,
+# per direction and averaged over both (S7.6).
+SIS_FIT = (0.1 * G, 0.375 * G)
+# FMVSS 126 S7.9: the series starts at 1.5 A and rises by 0.5 A; its last run is the larger
+# of 6.5 A and 270 deg, and 300 deg where 6.5 A would exceed 300 deg.
+SWD_FIRST, SWD_STEP, SWD_LAST = 1.5, 0.5, AMPLITUDE_FACTOR
+SWD_FLOOR_DEG, SWD_CAP_DEG = 270.0, 300.0
+
+
+@dataclass
+class SlowlyIncreasingSteer:
+    """A (deg) for 0.3 g, per direction and averaged, from the 13.5 deg/s ramps at a held speed."""
+    vehicle: str
+    speed_kmh: float
+    a_left_deg: float
+    a_right_deg: float
+    a_deg: float                  # the mean of |A| over both directions, to 0.1 deg
+    gain_g_per_100deg: float      # slope of the regression, left
+    peak_ay_g: float              # the highest a_y of the left ramp
+
+    def lines(self):
+        return [
+            f"vehicle              {self.vehicle}",
+            f"procedure            slowly increasing steer at 13.5 deg/s, {self.speed_kmh:.1f} km/h held "
+            f"(SAE J266, NHTSA / FMVSS 126 S7.6)",
+            f"A left               {self.a_left_deg:.1f} deg (regression of a_y over 0.1-0.375 g, at 0.3 g)",
+            f"A right              {self.a_right_deg:.1f} deg",
+            f"A                    {self.a_deg:.1f} deg at the steering wheel",
+            f"a_y gain             {self.gain_g_per_100deg:.3f} g per 100 deg (linear range)",
+            f"peak a_y             {self.peak_ay_g:.3f} g",
+            f"amplitudes from A    fishhook {AMPLITUDE_FACTOR * self.a_deg:.1f} deg ({AMPLITUDE_FACTOR:g} A), NHTSA "
+            f"J-turn {NHTSA_J_TURN_FACTOR * self.a_deg:.1f} deg ({NHTSA_J_TURN_FACTOR:g} A), sine with dwell {SWD_FIRST * self.a_deg:.1f} to {fmvss126_amplitudes(self.a_deg)[-1]:.1f} deg",
+        ]
+
+    def as_dict(self):
+        return asdict(self)
+
+
+def _fit_a(res, sign):
+    """A (deg, signed as the steer) from one ramp: the line a_y = c0 + c1 delta fitted over
+    the fit window of |a_y|, evaluated at 0.3 g; and the slope (1/deg) and peak |a_y|."""
+    ay = sign * np.asarray(res["body.ay"])
+    delta = np.degrees(sign * np.asarray(res["steer.appliedSteeringWheelAngle"]))
+    # The window on the rising part only, up to the peak (past it a ramp may lose the car).
+    top = int(np.argmax(ay))
+    sel = np.zeros(len(ay), bool)
+    sel[:top + 1] = (ay[:top + 1] >= SIS_FIT[0]) & (ay[:top + 1] <= SIS_FIT[1])
+    if ay[top] < SIS_FIT[1] or sel.sum() < 10:
+        raise ToolkitError(f"the slowly increasing steer reached {ay[top] / G:.3f} g, short of the "
+                           f"{SIS_FIT[1] / G:.3f} g its regression needs: the vehicle cannot give the reference angle")
+    c1, c0 = np.polyfit(delta[sel], ay[sel], 1)
+    return sign * round((REFERENCE_AY - c0) / c1, 1), c1, ay[top]
+
+
+def slowly_increasing_steer(fmu, base, vehicle_label="", speed=REFERENCE_SPEED):
+    """The slowly increasing steer to the left and to the right at `speed` (held), from the
+    start values `base` (vehicle, conditions; manoeuvre and speed parameters are the
+    procedure's). Returns a SlowlyIncreasingSteer."""
+    base = {k: v for k, v in base.items() if not k.startswith(("manoeuvre.", "speed."))}
+    base["vehicle.initialSpeed"] = speed
+    a = {}
+    for side, sign in (("left", 1.0), ("right", -1.0)):
+        a[side] = _fit_a(_ramp(fmu, base, RAMP_RATE, direction=sign), sign)
+    mean = round((abs(a["left"][0]) + abs(a["right"][0])) / 2, 1)
+    return SlowlyIncreasingSteer(vehicle_label, speed * 3.6, a["left"][0], a["right"][0], mean,
+                                 a["left"][1] * 100 / G, a["left"][2] / G)
+
+
+def reference_angle(fmu, base):
+    """A (rad) for the fishhook, NHTSA J-turn and sine-with-dwell amplitudes: the slowly
+    increasing steer at 50 mph, whatever the speed of the manoeuvre (NHTSA's definition)."""
+    return math.radians(slowly_increasing_steer(fmu, base).a_deg)
+
+
+def fmvss126_amplitudes(a_deg):
+    """FMVSS 126 S7.9's steering amplitudes (deg) for the reference angle `a_deg`: 1.5 A,
+    then up by 0.5 A, to the final run, the larger of 6.5 A and 270 deg (300 deg where
+    6.5 A is above 300 deg); an increment past the final run is not run."""
+    if not (a_deg > 0 and math.isfinite(a_deg)):
+        raise ToolkitError(f"reference angle A = {a_deg} deg: must be > 0")
+    last = max(SWD_LAST * a_deg, SWD_FLOOR_DEG)
+    if SWD_LAST * a_deg > SWD_CAP_DEG:
+        last = SWD_CAP_DEG
+    out = []
+    k = 0
+    while True:
+        x = (SWD_FIRST + SWD_STEP * k) * a_deg
+        if x >= last - 1e-9:
+            break
+        out.append(round(x, 6))
+        k += 1
+    return out + [round(last, 6)]
+
+
+@dataclass
+class SeriesRun:
+    direction: str               # "left" (counter-clockwise first) or "right"
+    amplitude_deg: float
+    factor: float                # amplitude / A
+    yaw_ratio_1000: float | None
+    yaw_ratio_1750: float | None
+    lateral_displacement_m: float | None
+    verdict: str
+
+
+@dataclass
+class Fmvss126Series:
+    vehicle: str
+    speed_kmh: float
+    a_deg: float
+    runs: list = field(default_factory=list)
+    verdict: str = ""
+
+    def lines(self):
+        out = [f"vehicle              {self.vehicle}",
+               f"procedure            FMVSS 126 sine with dwell series at {self.speed_kmh:.1f} km/h, 0.7 Hz, 0.5 s dwell",
+               f"A                    {self.a_deg:.1f} deg (slowly increasing steer at 50 mph)",
+               "run  direction  amplitude deg  x A   yaw 1.0 s  yaw 1.75 s  lat. disp. m  verdict"]
+        f = lambda v, p: "n/a" if v is None else f"{v:.{p}f}"  # noqa: E731
+        for i, r in enumerate(self.runs, 1):
+            out.append(f"{i:3d}  {r.direction:9s}  {r.amplitude_deg:13.1f}  {r.factor:4.1f}  {f(r.yaw_ratio_1000, 3):>9s}"
+                       f"  {f(r.yaw_ratio_1750, 3):>10s}  {f(r.lateral_displacement_m, 2):>12s}  {r.verdict}")
+        out.append(f"FMVSS 126 verdict    {self.verdict}")
+        return out
+
+    def as_dict(self):
+        return asdict(self)
+
+
+def fmvss126(fmu, vehicle="passengerCar", speed=80 / 3.6, params=None, gvwr=None, directions=("left", "right"),
+             surface=None, friction=None, progress=None):
+    """FMVSS 126 S7.9: A from the slowly increasing steer at 50 mph, then the sine with dwell
+    at each amplitude of the series, in each direction; each run gets the toolkit's verdict.
+    The series verdict: FAIL if any run fails, PASS if every run's criteria pass."""
+    from .simulate import conditions, simulate, vehicle_label, vehicle_values
+    params = dict(params or {})
+    if "manoeuvre.amplitude" in params:
+        raise ToolkitError("manoeuvre.amplitude is set by the series itself (1.5 A to 6.5 A)")
+    base = {**vehicle_values(fmu, vehicle, params), **conditions(fmu, surface, None, friction),
+            **{k: v for k, v in params.items() if k != "vehicle.file"}}
+    sis = slowly_increasing_steer(fmu, base)
+    series = Fmvss126Series(vehicle_label(fmu, vehicle, base), speed * 3.6, sis.a_deg)
+    for direction in directions:
+        if direction not in ("left", "right"):
+            raise ToolkitError(f"direction '{direction}': left or right")
+        sign = 1.0 if direction == "left" else -1.0
+        for amp in fmvss126_amplitudes(sis.a_deg):
+            _, s = simulate(vehicle, "sine-with-dwell", speed, sign * math.radians(amp), params, surface, None,
+                            friction, fmu, gvwr=gvwr, reference=math.radians(sis.a_deg))
+            series.runs.append(SeriesRun(direction, amp, amp / sis.a_deg, s.swd[0].value, s.swd[1].value,
+                                         s.swd[2].value, s.swd_verdict))
+            if progress is not None:
+                progress.update(1)
+    verdicts = [r.verdict for r in series.runs]
+    failed = [r for r in series.runs if r.verdict.startswith("FAIL")]
+    if failed:
+        per = [f"{sum(r.direction == d for r in failed)} of {sum(r.direction == d for r in series.runs)} {d}"
+               for d in directions]
+        first = min(failed, key=lambda r: r.amplitude_deg)
+        series.verdict = (f"FAIL ({', '.join(per)} runs; the first at {first.factor:.1f} A = "
+                          f"{first.amplitude_deg:.1f} deg)")
+    elif all(v.startswith("PASS") for v in verdicts):
+        series.verdict = "PASS"
+    else:
+        series.verdict = "n/a (" + next(v for v in verdicts if not v.startswith(("PASS", "FAIL"))) + ")"
+    return series
+
+
+def frequency_response(t, u, y, band, segment=None):
+    """|H| and phase (deg) of y over u (e.g. yaw rate over steering-wheel angle) at the
+    frequencies of `band` (Hz): H1 = G_uy / G_uu from Welch's averaged cross and auto spectra
+    (scipy.signal; a pulse is one segment, a random steer several). Returns (f, |H|, phase,
+    coherence)."""
+    from scipy import signal
+    t = np.asarray(t)
+    fs = 1.0 / float(np.median(np.diff(t)))
+    u = np.asarray(u) - np.mean(u[:1])
+    y = np.asarray(y) - np.mean(y[:1])
+    n = len(u) if segment is None else int(segment * fs)
+    f, guu = signal.welch(u, fs, nperseg=n, window="boxcar" if segment is None else "hann")
+    _, guy = signal.csd(u, y, fs, nperseg=n, window="boxcar" if segment is None else "hann")
+    _, gyy = signal.welch(y, fs, nperseg=n, window="boxcar" if segment is None else "hann")
+    sel = (f >= band[0]) & (f <= band[1])
+    h = guy[sel] / guu[sel]
+    coh = np.abs(guy[sel]) ** 2 / (guu[sel] * gyy[sel])
+    return f[sel], np.abs(h), np.degrees(np.angle(h)), coh
+
+
+CORNERS = ("fl", "fr", "rl", "rr")
+BRAKE_INPUTS = [f"wheel.{c}.brakeTorque" for c in CORNERS]
+# Seconds of steady driving before the brakes go on (ISO 7975 and ISO 14512 start from a
+# steady state), and the time after brake onset at which ISO 7975 takes its values.
+SETTLE_S = 5.0
+ISO7975_T = 1.0
+BRAKE_RECORD = ["body.speed", "body.ax", "body.ay", "body.yawRate", "body.heading", "body.X", "body.Y",
+                "body.sideslip", "steer.appliedSteeringWheelAngle"] + [f"tyre.{c}.Fx" for c in CORNERS] + \
+               [f"wheel.{c}.omega" for c in CORNERS] + [f"wheel.{c}.appliedBrakeTorque" for c in CORNERS]
+
+
+def _brake_plant(fmu, base):
+    """Mass, static front load share, rolling radii and wheel inertias per axle, tracks, yaw
+    inertia: what open-loop brake torques for a deceleration and the yaw moment need."""
+    names = ["vehicle.mass", "vehicle.cgToFront", "vehicle.wheelbase", "wheel.front.rollingRadius",
+             "wheel.rear.rollingRadius", "wheel.front.inertia", "wheel.rear.inertia", "susp.front.track",
+             "susp.rear.track", "vehicle.IzzTotal", "steer.ratio"]
+    return fmu.values(base, names)
+
+
+def brake_torques(plant, deceleration):
+    """Brake torques (N m, fl fr rl rr) that give the deceleration (m/s^2) on a straight road
+    with the brake force split by static axle load, as a fixed brake balance does; each
+    wheel's torque also decelerates its spin inertia (J_w a / R_e^2 of force)."""
+    m = plant["vehicle.mass"]
+    front = 1.0 - plant["vehicle.cgToFront"] / plant["vehicle.wheelbase"]
+    out = []
+    for c in CORNERS:
+        ax = "front" if c[0] == "f" else "rear"
+        r = plant[f"wheel.{ax}.rollingRadius"]
+        share = front if ax == "front" else 1.0 - front
+        force = 0.5 * m * deceleration * share + plant[f"wheel.{ax}.inertia"] * deceleration / r ** 2
+        out.append(force * r)
+    return out
+
+
+def _brake_input(fmu, sv, torques, t_on, t_end):
+    """fmpy input of every FMU input (fmpy warns of any it is not given): the brake torques
+    zero until `t_on`, then `torques` held (a step); the others constant at their start
+    values in `sv` (or the model description's)."""
+    names = fmu.names("input")
+    const = [float(sv.get(n, fmu.start(n))) for n in names]
+    dtype = [("time", np.float64)] + [(n, np.float64) for n in names]
+    brake = {n: k for k, n in enumerate(BRAKE_INPUTS)}
+
+    def row(t, on):
+        return (t, *[(torques[brake[n]] if on else 0.0) if n in brake else c for n, c in zip(names, const)])
+    return np.array([row(0.0, False), row(t_on, False), row(t_on, True), row(t_end, True)], dtype=dtype)
+
+
+def _at(res, name, t):
+    return float(np.interp(t, res["time"], res[name]))
+
+
+@dataclass
+class BrakingInTurnRun:
+    deceleration_cmd: float        # m/s^2, the brake torques' straight-road deceleration
+    mean_deceleration: float       # m/s^2, -mean a_x over the ISO 7975 interval
+    yaw_rate_ratio: float          # yaw rate / (speed / R) at t0 + 1 s: 1 keeps the circle
+    ay_ratio: float                # a_y(t0 + 1 s) / a_y(t0)
+    yaw_angle_deviation_deg: float  # heading change less that of the initial circle at the speed driven
+    path_deviation_m: float        # distance from the initial circle at t0 + 1 s, + outside
+    sideslip_change_deg: float
+    locked_wheels: list
+
+
+@dataclass
+class BrakingInTurn:
+    vehicle: str
+    radius_m: float
+    speed_kmh: float
+    ay0_g: float
+    steering_wheel_angle_deg: float
+    radius_reached_m: float
+    runs: list = field(default_factory=list)
+
+    def lines(self):
+        out = [f"vehicle              {self.vehicle}",
+               f"procedure            braking in a turn (ISO 7975), steering held, throttle released at the brake",
+               f"initial circle       R {self.radius_m:.1f} m (reached {self.radius_reached_m:.2f} m), "
+               f"{self.speed_kmh:.1f} km/h, a_y {self.ay0_g:.3f} g, steering {self.steering_wheel_angle_deg:.1f} deg",
+               f"values at            {ISO7975_T:g} s after brake onset",
+               "decel. cmd m/s2  mean decel. m/s2  yaw rate ratio  a_y ratio  yaw dev. deg  path dev. m  "
+               "slip change deg  locked"]
+        for r in self.runs:
+            out.append(f"{r.deceleration_cmd:15.2f}  {r.mean_deceleration:16.3f}  {r.yaw_rate_ratio:14.3f}  "
+                       f"{r.ay_ratio:9.3f}  {r.yaw_angle_deviation_deg:12.2f}  {r.path_deviation_m:11.3f}  "
+                       f"{r.sideslip_change_deg:15.2f}  {','.join(r.locked_wheels) or '-'}")
+        return out
+
+    def as_dict(self):
+        return asdict(self)
+
+
+def _steady_base(fmu, base, steer, speed):
+    return {**base, "vehicle.initialSpeed": speed, "manoeuvre.kind": fmu.item("manoeuvre.kind", "external"),
+            "steer.steeringWheelAngle": steer}
+
+
+def steer_for_radius(fmu, base, radius, speed, tol=1e-3):
+    """Steering-wheel angle (rad) for a steady circle of `radius` (m, + left) at `speed`
+    (m/s, held): the angle scaled by the radius ratio until the radius is within `tol`.
+    Returns (angle, radius reached)."""
+    plant = _brake_plant(fmu, base)
+    steer = plant["steer.ratio"] * plant["vehicle.wheelbase"] / radius * 1.5
+    hold = {"speed.mode": fmu.item("speed.mode", "hold")}
+    for _ in range(12):
+        res = fmu.run({**_steady_base(fmu, base, steer, speed), **hold}, SETTLE_S, ["body.speed", "body.yawRate"], 0.05)
+        r, u = float(res["body.yawRate"][-1]), float(res["body.speed"][-1])
+        if not r * radius > 0:
+            raise ToolkitError(f"no steady turn of radius {radius} m at {speed * 3.6:.1f} km/h (yaw rate {r:.3g} rad/s)")
+        reached = u / r
+        if abs(reached / radius - 1.0) < tol:
+            return steer, reached
+        steer *= reached / radius
+    raise ToolkitError(f"no steady circle of {radius} m at {speed * 3.6:.1f} km/h within 12 runs: the vehicle is "
+                       "at its limit there")
+
+
+def braking_in_turn(fmu, vehicle="passengerCar", radius=100.0, ay=5.0, decelerations=(0.0, 2.0, 4.0, 6.0),
+                    params=None):
+    """ISO 7975: a steady circle of `radius` (m) at lateral acceleration `ay` (m/s^2), then at
+    t0 the throttle released and the brakes applied with open-loop torques for each of
+    `decelerations` (m/s^2), the steering held. The values at t0 + 1 s: the yaw rate against
+    that of the initial circle at the speed driven (v/R), the a_y ratio, the yaw angle
+    deviation from the initial circle, the path deviation from it, the mean deceleration."""
+    from .simulate import vehicle_label, vehicle_values
+    params = dict(params or {})
+    for k in params:
+        if k.startswith(("manoeuvre.", "speed.")) or k in ("vehicle.initialSpeed", "steer.steeringWheelAngle") \
+                or k in BRAKE_INPUTS:
+            raise ToolkitError(f"{k}: set by the procedure itself")
+    if not (radius > 0 and ay > 0):
+        raise ToolkitError("the radius and the lateral acceleration must be > 0")
+    base = {**vehicle_values(fmu, vehicle, params), **{k: v for k, v in params.items() if k != "vehicle.file"}}
+    speed = math.sqrt(ay * radius)
+    steer, reached = steer_for_radius(fmu, base, radius, speed)
+    plant = _brake_plant(fmu, base)
+    t0, t_end = SETTLE_S, SETTLE_S + ISO7975_T + 0.5
+    out = BrakingInTurn(vehicle_label(fmu, vehicle, base), radius, speed * 3.6, ay / G, math.degrees(steer), reached)
+    for d in decelerations:
+        if not (0 <= d <= 15):
+            raise ToolkitError(f"deceleration {d} m/s2: must lie in [0, 15]")
+        sv = {**_steady_base(fmu, base, steer, speed), "speed.mode": fmu.item("speed.mode", "releaseAtStart"),
+              "manoeuvre.startTime": t0}
+        res = fmu.run(sv, t_end, BRAKE_RECORD, 0.01, input=_brake_input(fmu, sv, brake_torques(plant, d), t0, t_end))
+        if fmu.last_run.ended_at is not None:
+            raise ToolkitError(f"braking at {d} m/s2: the FMU ended the run at {fmu.last_run.ended_at:.2f} s "
+                               f"({fmu.last_run.reason()})")
+        tn = t0 + ISO7975_T
+        t = np.asarray(res["time"])
+        sel = (t >= t0) & (t <= tn)
+        v = np.asarray(res["body.speed"])
+        # The initial circle, at the speed driven: heading rate v / R; its centre from the
+        # position and course at t0 (course = heading + sideslip).
+        ref_heading = float(np.trapezoid(v[sel], t[sel])) / reached
+        course = _at(res, "body.heading", t0) + _at(res, "body.sideslip", t0)
+        cx = _at(res, "body.X", t0) - reached * math.sin(course)
+        cy = _at(res, "body.Y", t0) + reached * math.cos(course)
+        dist = math.hypot(_at(res, "body.X", tn) - cx, _at(res, "body.Y", tn) - cy)
+        locked = [c for c in CORNERS if np.min(np.abs(np.asarray(res[f"wheel.{c}.omega"])[sel])) < 0.5]
+        out.runs.append(BrakingInTurnRun(
+            d, -float(np.mean(np.asarray(res["body.ax"])[sel])),
+            _at(res, "body.yawRate", tn) / (_at(res, "body.speed", tn) / reached),
+            _at(res, "body.ay", tn) / _at(res, "body.ay", t0),
+            math.degrees(_at(res, "body.heading", tn) - _at(res, "body.heading", t0) - ref_heading),
+            dist - reached,
+            math.degrees(_at(res, "body.sideslip", tn) - _at(res, "body.sideslip", t0)), locked))
+    return out
+
+
+@dataclass
+class SplitMu:
+    vehicle: str
+    speed_kmh: float
+    high_side: str
+    friction_high: float
+    friction_low: float
+    deceleration_cmd: float
+    mean_deceleration: float       # over the first 2 s of braking, or to standstill
+    yaw_moment_nm: float           # of the tyres' longitudinal forces, mean over the first 1 s (ISO 8855, + left)
+    peak_yaw_rate_deg_s: float     # signed: the largest |r| in the first 2 s
+    yaw_angle_1s_deg: float
+    yaw_angle_2s_deg: float
+    lateral_displacement_2s_m: float
+    locked_wheels: list
+
+    def lines(self):
+        return [
+            f"vehicle              {self.vehicle}",
+            f"procedure            split-mu straight-line braking (ISO 14512), steering held straight",
+            f"surface              {self.high_side} wheels friction {self.friction_high:g}, other side "
+            f"{self.friction_low:g}, {self.speed_kmh:.1f} km/h",
+            f"brake                {self.deceleration_cmd:.2f} m/s2 commanded (fixed balance by static axle "
+            f"load), mean {self.mean_deceleration:.3f} m/s2",
+            f"yaw moment           {self.yaw_moment_nm:.0f} N.m from the longitudinal forces, mean over the first "
+            f"1 s (+ = to the left)",
+            f"peak yaw rate        {self.peak_yaw_rate_deg_s:.2f} deg/s",
+            f"yaw angle            {self.yaw_angle_1s_deg:.2f} deg at 1 s, {self.yaw_angle_2s_deg:.2f} deg at 2 s",
+            f"lateral displacement {self.lateral_displacement_2s_m:.3f} m at 2 s (+ = to the left)",
+            f"locked wheels        {', '.join(self.locked_wheels) or 'none'}",
+        ]
+
+    def as_dict(self):
+        return asdict(self)
+
+
+def split_mu(fmu, vehicle="passengerCar", speed=100 / 3.6, friction_high=1.0, friction_low=0.3,
+             deceleration=3.0, high_side="left", params=None):
+    """ISO 14512: straight-line braking with the wheels of `high_side` on friction scale
+    `friction_high` and the others on `friction_low` (road.*.frictionScale), steering held
+    straight, open-loop brake torques for `deceleration` (m/s^2) from t0. The yaw moment of
+    the tyres' longitudinal forces, M_z = sum(-y_i F_x,i) with y = +track/2 on the left
+    (ISO 8855), turns the vehicle towards the high-friction side."""
+    from .simulate import vehicle_label, vehicle_values
+    params = dict(params or {})
+    fixed = ("vehicle.initialSpeed", "steer.steeringWheelAngle", *BRAKE_INPUTS,
+             *(f"road.{c}.frictionScale" for c in CORNERS))
+    for k in params:
+        if k.startswith(("manoeuvre.", "speed.")) or k in fixed:
+            raise ToolkitError(f"{k}: set by the procedure itself")
+    if high_side not in ("left", "right"):
+        raise ToolkitError(f"high-friction side '{high_side}': left or right")
+    for name, x in (("friction_high", friction_high), ("friction_low", friction_low)):
+        fmu.check_value("road.fl.frictionScale", x)
+    if not 0 <= deceleration <= 15:
+        raise ToolkitError(f"deceleration {deceleration} m/s2: must lie in [0, 15]")
+    base = {**vehicle_values(fmu, vehicle, params), **{k: v for k, v in params.items() if k != "vehicle.file"}}
+    left = high_side == "left"
+    mu = {c: (friction_high if (c[1] == "l") == left else friction_low) for c in CORNERS}
+    plant = _brake_plant(fmu, base)
+    t0 = SETTLE_S
+    t_end = t0 + 2.0
+    sv = {**_steady_base(fmu, base, 0.0, speed), "speed.mode": fmu.item("speed.mode", "releaseAtStart"),
+          "manoeuvre.startTime": t0, **{f"road.{c}.frictionScale": mu[c] for c in CORNERS}}
+    res = fmu.run(sv, t_end, BRAKE_RECORD, 0.01, input=_brake_input(fmu, sv, brake_torques(plant, deceleration), t0, t_end))
+    t = np.asarray(res["time"])
+    v = np.asarray(res["body.speed"])
+    moving = (t >= t0) & (v > 0.5)
+    sel = moving & (t <= t_end)
+    first = moving & (t <= t0 + 1.0)
+    y_of = {"fl": plant["susp.front.track"] / 2, "fr": -plant["susp.front.track"] / 2,
+            "rl": plant["susp.rear.track"] / 2, "rr": -plant["susp.rear.track"] / 2}
+    mz = float(np.mean(sum(-y_of[c] * np.asarray(res[f"tyre.{c}.Fx"])[first] for c in CORNERS)))
+    r = np.asarray(res["body.yawRate"])[sel]
+    psi0 = _at(res, "body.heading", t0)
+    # Lateral displacement across the initial heading (the run starts straight along X).
+    y_lat = -math.sin(psi0) * (_at(res, "body.X", t_end) - _at(res, "body.X", t0)) + \
+        math.cos(psi0) * (_at(res, "body.Y", t_end) - _at(res, "body.Y", t0))
+    locked = [c for c in CORNERS if np.min(np.abs(np.asarray(res[f"wheel.{c}.omega"])[sel])) < 0.5]
+    return SplitMu(vehicle_label(fmu, vehicle, base), speed * 3.6, high_side, friction_high, friction_low,
+                   deceleration, -float(np.mean(np.asarray(res["body.ax"])[sel])), mz,
+                   math.degrees(float(r[np.argmax(np.abs(r))])),
+                   math.degrees(_at(res, "body.heading", t0 + 1.0) - psi0),
+                   math.degrees(_at(res, "body.heading", t_end) - psi0), y_lat, locked)
