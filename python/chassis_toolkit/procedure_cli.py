@@ -13,6 +13,7 @@ PROCEDURES = {
     "fmvss126": "FMVSS 126 sine-with-dwell series, 1.5 A to 6.5 A (or 270/300 deg), both directions, verdict per run",
     "braking-in-turn": "ISO 7975 braking in a turn from a steady circle",
     "split-mu": "ISO 14512 straight-line braking on split friction",
+    "constant-radius": "ISO 4138 steady-state circular driving on a constant radius, speed in steps",
 }
 # Options of each procedure; the others are refused rather than ignored.
 OWN = {
@@ -20,6 +21,7 @@ OWN = {
     "fmvss126": ("speed", "gvwr", "direction", "surface", "friction", "quiet"),
     "braking-in-turn": ("radius", "ay", "decelerations"),
     "split-mu": ("speed", "friction_high", "friction_low", "deceleration", "high_side"),
+    "constant-radius": ("radius", "accelerations"),
 }
 DEFAULT_SPEED = {"j266": "50 mph", "fmvss126": "80 km/h", "split-mu": "100 km/h"}
 
@@ -30,7 +32,7 @@ def cmd_procedure(a: argparse.Namespace) -> None:
     if a.name not in PROCEDURES:
         raise ToolkitError(f"unknown procedure '{a.name}' (available: {', '.join(PROCEDURES)})")
     for opt in ("speed", "gvwr", "direction", "surface", "friction", "radius", "ay", "decelerations", "friction_high",
-                "friction_low", "deceleration", "high_side", "quiet"):
+                "friction_low", "deceleration", "high_side", "accelerations", "quiet"):
         if getattr(a, opt) not in (None, False) and opt not in OWN[a.name]:
             raise ToolkitError(f"--{opt.replace('_', '-')} is not an option of procedure {a.name}")
     fmu = ChassisFMU(a.fmu)
@@ -50,8 +52,11 @@ def cmd_procedure(a: argparse.Namespace) -> None:
         gvwr = units.mass(a.gvwr) if a.gvwr is not None else None
         with tqdm(desc="sine-with-dwell runs", disable=a.quiet, unit="run") as bar:
             result = p.fmvss126(fmu, vehicle, speed, params, gvwr, directions, a.surface, a.friction, progress=bar)
+    elif a.name == "constant-radius":
+        kw = {"ays": _numbers(a.accelerations, "accelerations")} if a.accelerations is not None else {}
+        result = p.constant_radius(fmu, vehicle, a.radius or 100.0, params=params, **kw)
     elif a.name == "braking-in-turn":
-        decelerations = (0.0, 2.0, 4.0, 6.0) if a.decelerations is None else _numbers(a.decelerations)
+        decelerations = (0.0, 2.0, 4.0, 6.0) if a.decelerations is None else _numbers(a.decelerations, "decelerations")
         result = p.braking_in_turn(fmu, vehicle, a.radius or 100.0, a.ay or 5.0, decelerations, params)
     else:
         kw = {k: getattr(a, k) for k in ("friction_high", "friction_low", "deceleration", "high_side")
@@ -62,11 +67,11 @@ def cmd_procedure(a: argparse.Namespace) -> None:
     print(f"wrote {path}")
 
 
-def _numbers(text: str) -> tuple[float, ...]:
+def _numbers(text: str, what: str) -> tuple[float, ...]:
     try:
         return tuple(float(x) for x in text.split(","))
     except ValueError:
-        raise ToolkitError(f"--decelerations '{text}': give comma-separated numbers, m/s2") from None
+        raise ToolkitError(f"--{what} '{text}': give comma-separated numbers, m/s2") from None
 
 
 def add_procedure_command(sub: argparse._SubParsersAction) -> None:
@@ -82,7 +87,10 @@ def add_procedure_command(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--surface", help="fmvss126: road surface of Burckhardt tyres: dry, wet, ice")
     s.add_argument("--friction", type=float, help="fmvss126: friction scale on all wheels (1 = nominal)")
     s.add_argument("--quiet", action="store_true", help="fmvss126: no progress bar")
-    s.add_argument("--radius", type=float, help="braking-in-turn: radius of the initial circle, m (default 100)")
+    s.add_argument("--radius", type=float, help="braking-in-turn: radius of the initial circle; constant-radius: of "
+                   "the circle; m (default 100)")
+    s.add_argument("--accelerations", help="constant-radius: lateral accelerations of the steps, m/s2, comma-separated "
+                   "(default 0.5,1,2,...,7; the steps end where the vehicle can no longer hold the circle)")
     s.add_argument("--ay", type=float, help="braking-in-turn: initial lateral acceleration, m/s2 (default 5)")
     s.add_argument("--decelerations", help="braking-in-turn: brake decelerations, m/s2, comma-separated "
                    "(default 0,2,4,6)")

@@ -473,3 +473,143 @@ def split_mu(fmu, vehicle="passengerCar", speed=100 / 3.6, friction_high=1.0, fr
                    math.degrees(float(r[np.argmax(np.abs(r))])),
                    math.degrees(_at(res, "body.heading", t0 + 1.0) - psi0),
                    math.degrees(_at(res, "body.heading", t_end) - psi0), y_lat, locked)
+
+
+@dataclass
+class ConstantRadiusPoint:
+    ay: float                      # m/s^2, measured
+    speed_kmh: float
+    steering_wheel_angle_deg: float
+    radius_m: float                # reached: u / r
+    roll_deg: float
+    sideslip_deg: float
+
+
+@dataclass
+class ConstantRadius:
+    vehicle: str
+    radius_m: float
+    steering_ratio: float
+    points: list = field(default_factory=list)
+    steering_gradient_deg_per_ms2: float = None   # d(delta_sw)/d(a_y) over the linear range
+    understeer_gradient_deg_g: float = None       # at the road wheels: gradient / i_s, per g
+    roll_gradient_deg_g: float = None
+    sideslip_gradient_deg_g: float = None
+    fit_range: tuple = (0.0, 4.0)
+    not_steady: str = None                        # the first a_y the controller could not hold, and why
+
+    def lines(self):
+        out = [f"vehicle              {self.vehicle}",
+               f"procedure            steady-state circular driving, constant radius {self.radius_m:.0f} m (ISO 4138), "
+               "speed held in steps, steering by a curvature controller",
+               "a_y m/s2  speed km/h  steering deg  radius m  roll deg  sideslip deg"]
+        for p in self.points:
+            out.append(f"{p.ay:8.2f}  {p.speed_kmh:10.1f}  {p.steering_wheel_angle_deg:12.2f}  {p.radius_m:8.2f}  "
+                       f"{p.roll_deg:8.2f}  {p.sideslip_deg:12.2f}")
+        if self.not_steady:
+            out.append(f"not steady           {self.not_steady}")
+        out += [f"fitted over          a_y {self.fit_range[0]:g}-{self.fit_range[1]:g} m/s2",
+                f"steering gradient    {self.steering_gradient_deg_per_ms2:.3f} deg per m/s2 at the steering wheel",
+                f"understeer gradient  {self.understeer_gradient_deg_g:.3f} deg/g (road wheels, steering ratio "
+                f"{self.steering_ratio:g})",
+                f"roll gradient        {self.roll_gradient_deg_g:.3f} deg/g",
+                f"sideslip gradient    {self.sideslip_gradient_deg_g:.3f} deg/g"]
+        return out
+
+    def as_dict(self):
+        return asdict(self)
+
+
+# Curvature controller of the constant-radius procedure, per unit of i_s L (the steering-wheel
+# angle per curvature of the kinematic turn): proportional 1, integral 2 1/s. The loop gain
+# is then about L / (L + K u^2) < 1 and the integral removes the understeer part within a few
+# seconds; the communication step is 10 ms, well inside the yaw response (0.1-0.3 s).
+RADIUS_KP, RADIUS_KI = 1.0, 2.0
+RADIUS_STEP = 0.01
+RADIUS_SETTLE_S = 10.0
+RADIUS_AVERAGE_S = 1.0
+
+
+def _hold_radius(fmu, sv, radius, ratio, wheelbase, speed):
+    """One run at a held `speed` with the steering closed on the curvature r / u = 1 / radius
+    through fmpy's FMU2Slave; returns the means over the last second and the spread of the
+    steering there (rad)."""
+    from fmpy.simulation import apply_start_values
+    slave = fmu._instantiate()
+    var = fmu.variables
+    try:
+        slave.setupExperiment(startTime=0.0, stopTime=RADIUS_SETTLE_S)
+        apply_start_values(slave, fmu.md, {k: fmu.check_value(k, v) for k, v in sv.items()})
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+        names = ["body.yawRate", "body.speed", "body.ay", "body.roll", "body.sideslip"]
+        vrs = [var[n].valueReference for n in names]
+        steer_vr = var["steer.steeringWheelAngle"].valueReference
+        gain = ratio * wheelbase
+        integral = 0.0
+        n = int(round(RADIUS_SETTLE_S / RADIUS_STEP))
+        keep = int(round(RADIUS_AVERAGE_S / RADIUS_STEP))
+        rows = []
+        for k in range(n):
+            r, u, ay, roll, beta = slave.getReal(vrs)
+            e = 1.0 / radius - r / max(u, 0.1)
+            delta = gain * (1.0 / radius + RADIUS_KP * e + RADIUS_KI * integral)
+            integral += e * RADIUS_STEP
+            if k >= n - keep:
+                rows.append((delta, r, u, ay, roll, beta))
+            slave.setReal([steer_vr], [delta])
+            status = slave.doStep(currentCommunicationPoint=k * RADIUS_STEP, communicationStepSize=RADIUS_STEP)
+            if status not in (0, None):
+                raise ToolkitError(f"the FMU ended the constant-radius run at {k * RADIUS_STEP:.2f} s")
+        slave.terminate()
+    except Exception as e:
+        if isinstance(e, ToolkitError):
+            raise
+        raise ToolkitError(f"the FMU stopped the constant-radius run at {speed * 3.6:.1f} km/h: {e}") from None
+    finally:
+        slave.freeInstance()
+    a = np.asarray(rows)
+    return a.mean(axis=0), float(np.ptp(a[:, 0]))
+
+
+def constant_radius(fmu, vehicle="passengerCar", radius=100.0, ays=(0.5, 1, 2, 3, 4, 5, 6, 7), params=None,
+                    fit_range=(0.0, 4.0)):
+    """ISO 4138 constant radius: for each lateral acceleration in `ays` (m/s^2), a run at the
+    held speed sqrt(a_y R) with the steering closed on the circle's curvature (a PI
+    curvature controller in the toolkit, through fmpy's FMU2Slave), steady after 10 s,
+    averaged over the last 1 s. On a constant radius the kinematic angle L/R does not change,
+    so the understeer gradient is the slope of the road-wheel angle over a_y (Allen eq 9)."""
+    from .simulate import vehicle_label, vehicle_values
+    params = dict(params or {})
+    for k in params:
+        if k.startswith(("manoeuvre.", "speed.")) or k in ("vehicle.initialSpeed", "steer.steeringWheelAngle"):
+            raise ToolkitError(f"{k}: set by the procedure itself")
+    if not radius > 0:
+        raise ToolkitError(f"radius {radius} m: must be > 0")
+    base = {**vehicle_values(fmu, vehicle, params), **{k: v for k, v in params.items() if k != "vehicle.file"}}
+    plant = _brake_plant(fmu, base)
+    ratio, wheelbase = plant["steer.ratio"], plant["vehicle.wheelbase"]
+    out = ConstantRadius(vehicle_label(fmu, vehicle, base), radius, ratio, fit_range=tuple(fit_range))
+    for ay in sorted(ays):
+        if not ay > 0:
+            raise ToolkitError(f"lateral acceleration {ay} m/s2: must be > 0")
+        u = math.sqrt(ay * radius)
+        sv = {**_steady_base(fmu, base, 0.0, u), "speed.mode": fmu.item("speed.mode", "hold")}
+        (delta, r, speed, ay_m, roll, beta), spread = _hold_radius(fmu, sv, radius, ratio, wheelbase, u)
+        reached = speed / r if r else math.inf
+        if abs(reached / radius - 1) > 0.01 or spread > math.radians(0.5):
+            out.not_steady = (f"a_y {ay:g} m/s2 at {u * 3.6:.1f} km/h: radius {reached:.1f} m, steering spread "
+                              f"{math.degrees(spread):.2f} deg over the last second (the limit of the vehicle)")
+            break
+        out.points.append(ConstantRadiusPoint(ay_m, speed * 3.6, math.degrees(delta), reached, math.degrees(roll),
+                                              math.degrees(beta)))
+    fit = [p for p in out.points if fit_range[0] <= p.ay <= fit_range[1]]
+    if len(fit) < 2:
+        raise ToolkitError(f"fewer than two steady points in the fit range a_y {fit_range[0]:g}-{fit_range[1]:g} m/s2")
+    x = np.array([p.ay for p in fit])
+    slope = lambda y: float(np.polyfit(x, np.array(y), 1)[0])  # noqa: E731 - per m/s^2
+    out.steering_gradient_deg_per_ms2 = slope([p.steering_wheel_angle_deg for p in fit])
+    out.understeer_gradient_deg_g = out.steering_gradient_deg_per_ms2 / ratio * G
+    out.roll_gradient_deg_g = slope([p.roll_deg for p in fit]) * G
+    out.sideslip_gradient_deg_g = slope([p.sideslip_deg for p in fit]) * G
+    return out

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from chassis_toolkit import ChassisFMU, simulate
-from chassis_toolkit.procedures import (REFERENCE_SPEED, braking_in_turn, fmvss126, fmvss126_amplitudes,
-                                        frequency_response, slowly_increasing_steer, split_mu)
+from chassis_toolkit.procedures import (REFERENCE_SPEED, braking_in_turn, constant_radius, fmvss126,
+                                        fmvss126_amplitudes, frequency_response, slowly_increasing_steer, split_mu)
 from chassis_toolkit.simulate import vehicle_values
 
 G = 9.80665
@@ -178,3 +178,24 @@ def test_procedure_command_prints_and_refuses_options_of_other_procedures(tmp_pa
     assert r.returncode == 2 and "chassis: error: --radius is not an option of procedure j266" in r.stderr
     r = cli("split-mu", "--param", "road.fl.frictionScale=0.5")
     assert r.returncode == 2 and "road.fl.frictionScale: set by the procedure itself" in r.stderr
+
+
+def test_iso_4138_constant_radius_gives_the_bicycle_models_gradients(fmu):
+    base = linear_car(fmu, 20.0)
+    base.pop("vehicle.initialSpeed")  # the procedure's speed steps
+    c = constant_radius(fmu, None, radius=100.0, ays=(1.0, 2.0, 3.0, 4.0), params=base)
+    assert [round(p.ay, 1) for p in c.points] == [1.0, 2.0, 3.0, 4.0] and c.not_steady is None
+    assert all(p.radius_m == pytest.approx(100.0, rel=1e-3) for p in c.points)
+    # On a constant radius delta = L / R + K a_y: the slope is the understeer gradient (Allen
+    # eq 9), which the FMU computes from the axle cornering stiffnesses and steer compliance.
+    v = fmu.values({**base, "vehicle.initialSpeed": 20.0}, ["vehicle.understeerGradient", "vehicle.rollGradient"])
+    assert c.understeer_gradient_deg_g == pytest.approx(math.degrees(v["vehicle.understeerGradient"]) * G, rel=0.05)
+    assert c.roll_gradient_deg_g == pytest.approx(math.degrees(v["vehicle.rollGradient"]) * G, rel=0.05)
+    # The intercept is the kinematic angle i_s L / R.
+    L, ratio, _ = bicycle(fmu, {**base, "vehicle.initialSpeed": 20.0})
+    x = np.array([p.ay for p in c.points])
+    y = np.array([p.steering_wheel_angle_deg for p in c.points])
+    assert np.polyfit(x, y, 1)[1] == pytest.approx(math.degrees(ratio * L / 100.0), rel=0.03)
+    # Past the limit the controller cannot hold the circle, and the procedure says so.
+    c = constant_radius(fmu, "smallSuv", ays=(2.0, 4.0, 9.0))
+    assert len(c.points) == 2 and c.not_steady.startswith("a_y 9 m/s2")
