@@ -61,7 +61,8 @@ class SlowlyIncreasingSteer:
             f"a_y gain             {self.gain_g_per_100deg:.3f} g per 100 deg (linear range)",
             f"peak a_y             {self.peak_ay_g:.3f} g",
             f"amplitudes from A    fishhook {AMPLITUDE_FACTOR * self.a_deg:.1f} deg ({AMPLITUDE_FACTOR:g} A), NHTSA "
-            f"J-turn {NHTSA_J_TURN_FACTOR * self.a_deg:.1f} deg ({NHTSA_J_TURN_FACTOR:g} A), sine with dwell {SWD_FIRST * self.a_deg:.1f} to {fmvss126_amplitudes(self.a_deg)[-1]:.1f} deg",
+            f"J-turn {NHTSA_J_TURN_FACTOR * self.a_deg:.1f} deg ({NHTSA_J_TURN_FACTOR:g} A), sine with dwell "
+            f"{SWD_FIRST * self.a_deg:.1f} to {fmvss126_amplitudes(self.a_deg)[-1]:.1f} deg",
         ]
 
     def as_dict(self):
@@ -352,6 +353,9 @@ def braking_in_turn(fmu, vehicle="passengerCar", radius=100.0, ay=5.0, decelerat
             raise ToolkitError(f"{k}: set by the procedure itself")
     if not (radius > 0 and ay > 0):
         raise ToolkitError("the radius and the lateral acceleration must be > 0")
+    for d in decelerations:
+        if not (0 <= d <= 15):
+            raise ToolkitError(f"deceleration {d} m/s2: must lie in [0, 15]")
     base = {**vehicle_values(fmu, vehicle, params), **{k: v for k, v in params.items() if k != "vehicle.file"}}
     speed = math.sqrt(ay * radius)
     steer, reached = steer_for_radius(fmu, base, radius, speed)
@@ -359,8 +363,6 @@ def braking_in_turn(fmu, vehicle="passengerCar", radius=100.0, ay=5.0, decelerat
     t0, t_end = SETTLE_S, SETTLE_S + ISO7975_T + 0.5
     out = BrakingInTurn(vehicle_label(fmu, vehicle, base), radius, speed * 3.6, ay / G, math.degrees(steer), reached)
     for d in decelerations:
-        if not (0 <= d <= 15):
-            raise ToolkitError(f"deceleration {d} m/s2: must lie in [0, 15]")
         sv = {**_steady_base(fmu, base, steer, speed), "speed.mode": fmu.item("speed.mode", "releaseAtStart"),
               "manoeuvre.startTime": t0}
         res = fmu.run(sv, t_end, BRAKE_RECORD, 0.01, input=_brake_input(fmu, sv, brake_torques(plant, d), t0, t_end))
@@ -441,8 +443,11 @@ def split_mu(fmu, vehicle="passengerCar", speed=100 / 3.6, friction_high=1.0, fr
             raise ToolkitError(f"{k}: set by the procedure itself")
     if high_side not in ("left", "right"):
         raise ToolkitError(f"high-friction side '{high_side}': left or right")
-    for name, x in (("friction_high", friction_high), ("friction_low", friction_low)):
-        fmu.check_value("road.fl.frictionScale", x)
+    for name, x in (("high", friction_high), ("low", friction_low)):
+        try:
+            fmu.check_value("road.fl.frictionScale", x)
+        except ToolkitError as e:
+            raise ToolkitError(f"friction of the {name} side: {e}") from None
     if not 0 <= deceleration <= 15:
         raise ToolkitError(f"deceleration {deceleration} m/s2: must lie in [0, 15]")
     base = {**vehicle_values(fmu, vehicle, params), **{k: v for k, v in params.items() if k != "vehicle.file"}}

@@ -199,3 +199,35 @@ def test_iso_4138_constant_radius_gives_the_bicycle_models_gradients(fmu):
     # Past the limit the controller cannot hold the circle, and the procedure says so.
     c = constant_radius(fmu, "smallSuv", ays=(2.0, 4.0, 9.0))
     assert len(c.points) == 2 and c.not_steady.startswith("a_y 9 m/s2")
+
+
+def test_the_new_programs_run_from_the_fmus_parameters_alone(fmu_path, variables):
+    # Any importer: start values only, names and items from the model description.
+    from fmpy import simulate_fmu
+
+    def kind(item):
+        return next(int(i.value) for i in variables["manoeuvre.kind"].declaredType.items if i.name == item)
+    out = ["steer.appliedSteeringWheelAngle", "wheel.rl.appliedDriveTorque", "manoeuvre.endTime"]
+    common = {"vehicle.initialSpeed": 20.0, "manoeuvre.startTime": 0.5}
+    res = simulate_fmu(fmu_path, stop_time=6.0, output_interval=0.001, output=out, start_values={
+        **common, "manoeuvre.kind": kind("nhtsaJTurn"), "manoeuvre.amplitude": 2.0, "manoeuvre.rate": 17.453,
+        "manoeuvre.holdTime": 2.0})
+    d, t = res[out[0]], res["time"]
+    assert np.interp(0.5 + 1.0 / 17.453, t, d) == pytest.approx(1.0, rel=1e-3)
+    assert d[np.searchsorted(t, 2.0)] == 2.0 and d[-1] == 0.0
+    assert res[out[2]][0] == pytest.approx(0.5 + 2 * 2.0 / 17.453 + 2.0 + 1.0)
+    assert np.all(res[out[1]][t > 0.5 + 1e-9] == 0.0)  # coasting from the start of steer
+    res = simulate_fmu(fmu_path, stop_time=2.0, output_interval=0.001, output=out, start_values={
+        **common, "manoeuvre.kind": kind("pulse"), "manoeuvre.amplitude": 0.3, "manoeuvre.pulseDuration": 0.5})
+    d, t = res[out[0]], res["time"]
+    assert d[np.searchsorted(t, 0.75 - 1e-9)] == pytest.approx(0.3) and np.max(d) == pytest.approx(0.3)
+    assert np.trapezoid(d, t) == pytest.approx(0.3 * 0.5 / 2, rel=1e-3)
+    assert np.any(res[out[1]][t > 1.0] > 0.0)  # speed held
+    start = {**common, "manoeuvre.kind": kind("randomSteer"), "manoeuvre.amplitude": 0.05,
+             "manoeuvre.sweepDuration": 20.0, "manoeuvre.seed": 3}
+    a = simulate_fmu(fmu_path, stop_time=21.0, output_interval=0.01, output=out, start_values=start)
+    b = simulate_fmu(fmu_path, stop_time=21.0, output_interval=0.01, output=out,
+                     start_values={**start, "manoeuvre.seed": 4})
+    mid = (a["time"] > 2.0) & (a["time"] < 19.0)
+    assert np.sqrt(np.mean(a[out[0]][mid] ** 2)) == pytest.approx(0.05, rel=0.1)
+    assert not np.allclose(a[out[0]], b[out[0]])
