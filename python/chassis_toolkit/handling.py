@@ -119,22 +119,41 @@ def step_response(fmu, base, amplitude=math.radians(20.0)):
     return StepResponse(r_ss / abs(amplitude), float(t90 - t10), 100.0 * (r[k] - r_ss) / r_ss, float(t[k] - t50))
 
 
+def transfer_function(t, u, y, band, segment=None, window=None):
+    """|H|, phase (deg) and coherence of y over u (e.g. yaw rate over steering-wheel angle) at
+    the frequencies of `band` (Hz): H1 = G_uy / G_uu from Welch's averaged cross and auto
+    spectra (scipy.signal), no detrending. `segment` (s): the length of the averaged segments
+    (a random steer), default the whole record (a sweep, a pulse); `window`: default Hann for
+    segments, none (boxcar) for the whole record, where a pulse's response has died out (or
+    an array of the segment's length).
+    Returns (f, |H|, phase, coherence)."""
+    from scipy import signal
+    t, u, y = np.asarray(t), np.asarray(u), np.asarray(y)
+    fs = 1.0 / float(np.median(np.diff(t)))
+    n = len(u) if segment is None else int(round(segment * fs))
+    if window is None:
+        window = "boxcar" if segment is None else "hann"
+    kw = dict(fs=fs, nperseg=n, window=window, detrend=False)
+    f, guu = signal.welch(u, **kw)
+    _, guy = signal.csd(u, y, **kw)
+    _, gyy = signal.welch(y, **kw)
+    sel = (f >= band[0]) & (f <= band[1])
+    h = guy[sel] / guu[sel]
+    return f[sel], np.abs(h), np.degrees(np.angle(h)), np.abs(guy[sel]) ** 2 / (guu[sel] * gyy[sel])
+
+
 def frequency_response(fmu, base, amplitude=math.radians(10.0), f0=0.1, f1=3.0, duration=30.0):
     """Yaw rate / steering-wheel angle from a sine sweep: H(f) = S_xy / S_xx (cross-spectral
-    estimate, Hann-windowed segments). Returns (f, |H| in 1/s, phase in deg)."""
+    estimate over the whole Hann-windowed record). Returns (f, |H| in 1/s, phase in deg)."""
     sv = {**base, "manoeuvre.kind": fmu.item("manoeuvre.kind", "sineSweep"), "manoeuvre.amplitude": amplitude,
           "manoeuvre.sweepStartFrequency": f0, "manoeuvre.sweepEndFrequency": f1,
           "manoeuvre.sweepDuration": duration, "manoeuvre.startTime": 0.5, "speed.mode": fmu.item("speed.mode", "hold")}
     dt = 0.01
     res = fmu.run(sv, duration + 0.5, ["steer.appliedSteeringWheelAngle", "body.yawRate"], dt)
-    x = np.asarray(res["steer.appliedSteeringWheelAngle"])
-    y = np.asarray(res["body.yawRate"])
-    n = len(x)
-    X, Y = np.fft.rfft(x * np.hanning(n)), np.fft.rfft(y * np.hanning(n))
-    f = np.fft.rfftfreq(n, dt)
-    band = (f >= f0) & (f <= f1)
-    H = (np.conj(X) * Y)[band] / (np.conj(X) * X)[band]
-    return f[band], np.abs(H), np.degrees(np.angle(H))
+    # numpy's symmetric Hann window over the whole record, as this estimate always used.
+    f, mag, phase, _ = transfer_function(res["time"], res["steer.appliedSteeringWheelAngle"], res["body.yawRate"],
+                                         (f0, f1), window=np.hanning(len(res)))
+    return f, mag, phase
 
 
 def analyse(fmu=None, vehicle="passengerCar", speed=80 / 3.6, params=None):

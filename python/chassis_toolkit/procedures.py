@@ -7,7 +7,8 @@
   toolkit's FMVSS 126 verdict (`simulate.swd_verdict`);
 - ISO 7975 braking in a turn (`braking_in_turn`) and ISO 14512 split-mu straight-line
   braking (`split_mu`): steering held, brake torques through the FMU's inputs (fmpy `input`);
-- the frequency response from an ISO 7401 pulse or random steer (`frequency_response`).
+- ISO 4138 constant radius (`constant_radius`), closed on the curvature through FMU2Slave;
+- the frequency response from an ISO 7401 pulse or random steer (`handling.transfer_function`).
 
 The built-in steering programs (`manoeuvre.kind`: `nhtsaJTurn`, `pulse`, `randomSteer`, and
 the older ones) are run through `simulate`; this module holds what is not a single run of
@@ -20,7 +21,7 @@ import math
 import numpy as np
 
 from .fmu import ToolkitError
-from .handling import RAMP_RATE, _ramp
+from .handling import RAMP_RATE, _ramp, transfer_function
 from .simulate import AMPLITUDE_FACTOR, NHTSA_J_TURN_FACTOR
 
 G = 9.80665
@@ -197,26 +198,6 @@ def fmvss126(fmu, vehicle="passengerCar", speed=80 / 3.6, params=None, gvwr=None
     else:
         series.verdict = "n/a (" + next(v for v in verdicts if not v.startswith(("PASS", "FAIL"))) + ")"
     return series
-
-
-def frequency_response(t, u, y, band, segment=None):
-    """|H| and phase (deg) of y over u (e.g. yaw rate over steering-wheel angle) at the
-    frequencies of `band` (Hz): H1 = G_uy / G_uu from Welch's averaged cross and auto spectra
-    (scipy.signal; a pulse is one segment, a random steer several). Returns (f, |H|, phase,
-    coherence)."""
-    from scipy import signal
-    t = np.asarray(t)
-    fs = 1.0 / float(np.median(np.diff(t)))
-    u = np.asarray(u) - np.mean(u[:1])
-    y = np.asarray(y) - np.mean(y[:1])
-    n = len(u) if segment is None else int(segment * fs)
-    f, guu = signal.welch(u, fs, nperseg=n, window="boxcar" if segment is None else "hann")
-    _, guy = signal.csd(u, y, fs, nperseg=n, window="boxcar" if segment is None else "hann")
-    _, gyy = signal.welch(y, fs, nperseg=n, window="boxcar" if segment is None else "hann")
-    sel = (f >= band[0]) & (f <= band[1])
-    h = guy[sel] / guu[sel]
-    coh = np.abs(guy[sel]) ** 2 / (guu[sel] * gyy[sel])
-    return f[sel], np.abs(h), np.degrees(np.angle(h)), coh
 
 
 CORNERS = ("fl", "fr", "rl", "rr")

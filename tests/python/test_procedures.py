@@ -9,7 +9,8 @@ import pytest
 
 from chassis_toolkit import ChassisFMU, simulate
 from chassis_toolkit.procedures import (REFERENCE_SPEED, braking_in_turn, constant_radius, fmvss126,
-                                        fmvss126_amplitudes, frequency_response, slowly_increasing_steer, split_mu)
+                                        fmvss126_amplitudes, slowly_increasing_steer, split_mu)
+from chassis_toolkit.handling import transfer_function
 from chassis_toolkit.simulate import vehicle_values
 
 G = 9.80665
@@ -126,11 +127,11 @@ def test_pulse_and_random_steer_give_the_bicycle_models_yaw_gain(fmu):
     gain = u / (L + K * u * u) / ratio
     rec = ["steer.appliedSteeringWheelAngle", "body.yawRate"]
     res, _ = simulate(None, "pulse", u, math.radians(20.0), base, fmu=fmu, record=rec, output_interval=0.005)
-    f, h_pulse, _, _ = frequency_response(res["time"], res[rec[0]], res[rec[1]], (0.05, 3.0))
+    f, h_pulse, _, _ = transfer_function(res["time"], res[rec[0]], res[rec[1]], (0.05, 3.0))
     assert np.interp(0.1, f, h_pulse) == pytest.approx(gain, rel=0.03)
     res, _ = simulate(None, "random-steer", u, math.radians(5.0), {**base, "manoeuvre.sweepDuration": 60.0},
                       fmu=fmu, record=rec, output_interval=0.01)
-    f2, h_rand, _, coh = frequency_response(res["time"], res[rec[0]], res[rec[1]], (0.1, 2.0), segment=10.0)
+    f2, h_rand, _, coh = transfer_function(res["time"], res[rec[0]], res[rec[1]], (0.1, 2.0), segment=10.0)
     assert np.min(coh) > 0.95
     assert h_rand[0] == pytest.approx(gain, rel=0.05)
     # Two excitations, one transfer function: pulse and random steer agree over the band.
