@@ -14,6 +14,7 @@ PROCEDURES = {
     "braking-in-turn": "ISO 7975 braking in a turn from a steady circle",
     "split-mu": "ISO 14512 straight-line braking on split friction",
     "constant-radius": "ISO 4138 steady-state circular driving on a constant radius, speed in steps",
+    "iso7401": "ISO 7401 step (to 4 m/s2), pulse and random steer: gains, response times, frequency response",
 }
 # Options of each procedure; the others are refused rather than ignored.
 OWN = {
@@ -22,8 +23,9 @@ OWN = {
     "braking-in-turn": ("radius", "ay", "decelerations"),
     "split-mu": ("speed", "friction_high", "friction_low", "deceleration", "high_side"),
     "constant-radius": ("radius", "accelerations"),
+    "iso7401": ("speed",),
 }
-DEFAULT_SPEED = {"j266": "50 mph", "fmvss126": "80 km/h", "split-mu": "100 km/h"}
+DEFAULT_SPEED = {"j266": "50 mph", "fmvss126": "80 km/h", "split-mu": "100 km/h", "iso7401": "80 km/h"}
 
 
 def cmd_procedure(a: argparse.Namespace) -> None:
@@ -52,6 +54,8 @@ def cmd_procedure(a: argparse.Namespace) -> None:
         gvwr = units.mass(a.gvwr) if a.gvwr is not None else None
         with tqdm(desc="sine-with-dwell runs", disable=a.quiet, unit="run") as bar:
             result = p.fmvss126(fmu, vehicle, speed, params, gvwr, directions, a.surface, a.friction, progress=bar)
+    elif a.name == "iso7401":
+        result = p.iso7401(fmu, vehicle, speed, params)
     elif a.name == "constant-radius":
         kw = {"ays": _numbers(a.accelerations, "accelerations")} if a.accelerations is not None else {}
         result = p.constant_radius(fmu, vehicle, a.radius or 100.0, params=params, **kw)
@@ -78,7 +82,8 @@ def add_procedure_command(sub: argparse._SubParsersAction) -> None:
     s = sub.add_parser("procedure", help="test procedures: " + "; ".join(f"{k} ({v})" for k, v in PROCEDURES.items()))
     s.add_argument("name", help=", ".join(PROCEDURES))
     s.add_argument("--vehicle", help="preset or .json vehicle file (default passengerCar)")
-    s.add_argument("--speed", help="j266 (default 50 mph, NHTSA's), fmvss126 (80 km/h), split-mu (100 km/h); with unit")
+    s.add_argument("--speed", help="j266 (default 50 mph, NHTSA's), fmvss126 and iso7401 (80 km/h), split-mu "
+                   "(100 km/h); with unit")
     s.add_argument("--param", action="append", metavar="NAME=VALUE",
                    help="any FMU parameter the procedure does not set itself, repeatable")
     s.add_argument("--out", default="out", help="output folder (default out/)")

@@ -599,3 +599,124 @@ def constant_radius(fmu, vehicle="passengerCar", radius=100.0, ays=(0.5, 1, 2, 3
     out.roll_gradient_deg_g = slope([p.roll_deg for p in fit]) * G
     out.sideslip_gradient_deg_g = slope([p.sideslip_deg for p in fit]) * G
     return out
+
+
+# ISO 7401: the step reaches a steady lateral acceleration of 4 m/s^2 (the standard's
+# reference level), steered at 500 deg/s (10-90 % of the angle well inside its 0.15 s); the
+# frequency response is evaluated up to 2 Hz (pulse and random steer) and read at 1 Hz for
+# the phase delays.
+ISO7401_AY = 4.0
+ISO7401_STEP_RATE = math.radians(500.0)
+ISO7401_FREQUENCIES = (0.2, 0.5, 1.0, 1.5, 2.0)
+ISO7401_RANDOM_S = 60.0
+ISO7401_SEGMENT_S = 10.0
+
+
+@dataclass
+class Iso7401:
+    vehicle: str
+    speed_kmh: float
+    step_amplitude_deg: float
+    steady_ay: float                 # m/s^2
+    yaw_rate_gain: float             # steady yaw rate / steering-wheel angle, 1/s
+    ay_gain: float                   # steady a_y / steering-wheel angle, m/s^2 per rad
+    yaw_response_time_s: float       # 50 % of the steer to 90 % of the steady yaw rate
+    yaw_peak_response_time_s: float  # 50 % of the steer to the peak yaw rate
+    yaw_overshoot_pct: float
+    ay_response_time_s: float
+    pulse: dict = field(default_factory=dict)    # f Hz -> (|H| 1/s, phase deg) of yaw rate
+    random: dict = field(default_factory=dict)
+    random_coherence_min: float = None
+    resonance_hz: float = None                   # the peak of the random steer's |H|, None if |H| only falls
+    resonance_ratio: float = None                # |H| there over |H| at the band's start
+    yaw_phase_1hz_deg: float = None
+    ay_phase_1hz_deg: float = None
+
+    def lines(self):
+        out = [f"vehicle              {self.vehicle}",
+               f"procedure            ISO 7401 lateral transient response at {self.speed_kmh:.1f} km/h, speed held",
+               f"step                 {self.step_amplitude_deg:.1f} deg at 500 deg/s, steady a_y {self.steady_ay:.2f} m/s2",
+               f"yaw-rate gain        {self.yaw_rate_gain:.4f} 1/s (steady yaw rate / steering-wheel angle)",
+               f"a_y gain             {self.ay_gain:.3f} m/s2 per rad",
+               f"yaw response time    {self.yaw_response_time_s:.3f} s (50 % steer to 90 % of the steady yaw rate)",
+               f"yaw peak time        {self.yaw_peak_response_time_s:.3f} s, overshoot {self.yaw_overshoot_pct:.1f} %",
+               f"a_y response time    {self.ay_response_time_s:.3f} s",
+               "frequency Hz   pulse |H| 1/s  phase deg   random |H| 1/s  phase deg"]
+        for f in ISO7401_FREQUENCIES:
+            (hp, pp), (hr, pr) = self.pulse[f], self.random[f]
+            out.append(f"{f:12.1f}   {hp:13.4f}  {pp:9.1f}   {hr:14.4f}  {pr:9.1f}")
+        res = ("none (|H| falls over the band)" if self.resonance_hz is None
+               else f"{self.resonance_hz:.2f} Hz, ratio {self.resonance_ratio:.2f}")
+        out += [f"random steer         coherence >= {self.random_coherence_min:.3f} over 0.1-2 Hz; resonance {res}",
+                f"phase delay at 1 Hz  yaw rate {-self.yaw_phase_1hz_deg:.1f} deg, a_y {-self.ay_phase_1hz_deg:.1f} deg "
+                "(random steer)"]
+        return out
+
+    def as_dict(self):
+        d = asdict(self)
+        d["pulse"] = {str(k): v for k, v in self.pulse.items()}
+        d["random"] = {str(k): v for k, v in self.random.items()}
+        return d
+
+
+def _step(fmu, base, amplitude):
+    sv = {**base, "manoeuvre.kind": fmu.item("manoeuvre.kind", "step"), "manoeuvre.amplitude": amplitude,
+          "manoeuvre.rate": ISO7401_STEP_RATE, "manoeuvre.startTime": 1.0, "speed.mode": fmu.item("speed.mode", "hold")}
+    return fmu.run(sv, 6.0, ["steer.appliedSteeringWheelAngle", "body.yawRate", "body.ay"], 1e-3)
+
+
+def response_times(t, y, t50):
+    """ISO 7401 step: (steady value, time from 50 % steer `t50` to 90 % of it, time to the
+    peak, overshoot in %) of a response `y` that settles by its last second."""
+    t, y = np.asarray(t), np.asarray(y)
+    ss = float(np.mean(y[t > t[-1] - 1.0]))
+    k90 = np.nonzero(y >= 0.9 * ss)[0][0]
+    k = int(np.argmax(y))
+    return ss, float(t[k90] - t50), float(t[k] - t50), 100.0 * (y[k] - ss) / ss
+
+
+def iso7401(fmu, vehicle="passengerCar", speed=80 / 3.6, params=None):
+    """ISO 7401 at a held `speed`: the step to a steady 4 m/s^2 (its amplitude scaled from a
+    first step), then a 0.4 s pulse of the same amplitude and a 60 s random steer of RMS a
+    quarter of it over 0.1-2 Hz; the step's gains and response times, the yaw-rate frequency
+    response of pulse and random steer, the random steer's resonance and phase delays."""
+    from .simulate import MANOEUVRES, simulate, vehicle_label, vehicle_values
+    params = dict(params or {})
+    refuse_names = [k for k in params if k.startswith(("manoeuvre.", "speed.")) or k == "vehicle.initialSpeed"]
+    if refuse_names:
+        raise ToolkitError(f"{refuse_names[0]}: set by the procedure itself")
+    base = {**vehicle_values(fmu, vehicle, params), **{k: v for k, v in params.items() if k != "vehicle.file"},
+            "vehicle.initialSpeed": speed}
+    amp = math.radians(20.0)
+    for _ in range(2):
+        res = _step(fmu, base, amp)
+        ay_ss = float(np.mean(np.asarray(res["body.ay"])[np.asarray(res["time"]) > 5.0]))
+        if not ay_ss > 0:
+            raise ToolkitError(f"the step of {math.degrees(amp):.1f} deg gives no steady lateral acceleration")
+        amp *= ISO7401_AY / ay_ss
+    res = _step(fmu, base, amp)
+    t = np.asarray(res["time"])
+    t50 = 1.0 + 0.5 * amp / ISO7401_STEP_RATE
+    r_ss, r_t90, r_peak, r_over = response_times(t, res["body.yawRate"], t50)
+    ay_ss, ay_t90, _, _ = response_times(t, res["body.ay"], t50)
+    out = Iso7401(vehicle_label(fmu, vehicle, base), speed * 3.6, math.degrees(amp), ay_ss, r_ss / amp, ay_ss / amp,
+                  r_t90, r_peak, r_over, ay_t90)
+    rec = ["steer.appliedSteeringWheelAngle", "body.yawRate", "body.ay"]
+    common = {k: v for k, v in base.items() if k != "vehicle.initialSpeed"}
+    pulse, _ = simulate(None, "pulse", speed, amp, common, fmu=fmu, record=rec, output_interval=0.005)
+    f, h, ph, _ = transfer_function(pulse["time"], pulse[rec[0]], pulse[rec[1]], (0.05, 2.5))
+    out.pulse = {x: (float(np.interp(x, f, h)), float(np.interp(x, f, ph))) for x in ISO7401_FREQUENCIES}
+    band = (MANOEUVRES["random-steer"].settings["manoeuvre.sweepStartFrequency"],
+            MANOEUVRES["random-steer"].settings["manoeuvre.sweepEndFrequency"])
+    rnd, _ = simulate(None, "random-steer", speed, amp / 4, {**common, "manoeuvre.sweepDuration": ISO7401_RANDOM_S},
+                      fmu=fmu, record=rec, output_interval=0.01)
+    f, h, ph, coh = transfer_function(rnd["time"], rnd[rec[0]], rnd[rec[1]], band, segment=ISO7401_SEGMENT_S)
+    out.random = {x: (float(np.interp(x, f, h)), float(np.interp(x, f, ph))) for x in ISO7401_FREQUENCIES}
+    out.random_coherence_min = float(np.min(coh))
+    k = int(np.argmax(h))
+    if k > 0:
+        out.resonance_hz, out.resonance_ratio = float(f[k]), float(h[k] / h[0])
+    out.yaw_phase_1hz_deg = float(np.interp(1.0, f, ph))
+    fa, _, pha, _ = transfer_function(rnd["time"], rnd[rec[0]], rnd[rec[2]], band, segment=ISO7401_SEGMENT_S)
+    out.ay_phase_1hz_deg = float(np.interp(1.0, fa, pha))
+    return out

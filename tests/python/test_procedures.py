@@ -9,7 +9,8 @@ import pytest
 
 from chassis_toolkit import ChassisFMU, simulate
 from chassis_toolkit.procedures import (REFERENCE_SPEED, braking_in_turn, constant_radius, fmvss126,
-                                        fmvss126_amplitudes, slowly_increasing_steer, split_mu)
+                                        fmvss126_amplitudes, iso7401, response_times, slowly_increasing_steer,
+                                        split_mu)
 from chassis_toolkit.handling import transfer_function
 from chassis_toolkit.simulate import vehicle_values
 
@@ -39,20 +40,28 @@ def bicycle(fmu, base):
     return v["vehicle.wheelbase"], v["steer.ratio"], v["vehicle.understeerGradient"]
 
 
-def bicycle_ramp_a(fmu, base, u, rate_deg_s=13.5):
-    """A (deg) of the linear 2-DOF bicycle model (lateral velocity, yaw rate) under the same
-    ramp and regression: an independent implementation of the procedure on the vehicle's
-    mass, yaw inertia, CG position and axle cornering stiffnesses, the front one lowered so
-    the model's understeer gradient is the FMU's (which includes the steer compliance)."""
-    from scipy import signal
-    v = fmu.values(base, ["vehicle.mass", "vehicle.IzzTotal", "vehicle.cgToFront", "vehicle.wheelbase",
-                          "steer.ratio", "vehicle.understeerGradient", "axle.rear.corneringStiffness"])
+def bicycle_model(fmu, base, u):
+    """The linear 2-DOF bicycle model (lateral velocity, yaw rate; input the steering-wheel
+    angle) of the vehicle: an independent implementation on its mass, yaw inertia, CG position
+    and rear axle cornering stiffness, the front one lowered so that the model's understeer
+    gradient is the FMU's (which includes the steer compliance). Returns (A, B, i_s, L, K)."""
+    v = fmu.values({**base, "vehicle.initialSpeed": u},
+                   ["vehicle.mass", "vehicle.IzzTotal", "vehicle.cgToFront", "vehicle.wheelbase",
+                    "steer.ratio", "vehicle.understeerGradient", "axle.rear.corneringStiffness"])
     m, iz, a, L, ratio, K, cr = v.values()
     b = L - a
     cf = b / (K * L / m + a / cr)  # K = m / L (b / C_f - a / C_r)
     A = np.array([[-(cf + cr) / (m * u), -(a * cf - b * cr) / (m * u) - u],
                   [-(a * cf - b * cr) / (iz * u), -(a * a * cf + b * b * cr) / (iz * u)]])
     B = np.array([[cf / m / ratio], [a * cf / iz / ratio]])
+    return A, B, ratio, L, K
+
+
+def bicycle_ramp_a(fmu, base, u, rate_deg_s=13.5):
+    """A (deg) of the bicycle model under the slowly increasing steer and its regression, and
+    the steady-state angle L / R + K a_y at 0.3 g."""
+    from scipy import signal
+    A, B, ratio, L, K = bicycle_model(fmu, base, u)
     C = np.array([[A[0, 0], A[0, 1] + u]])  # a_y = dv/dt + u r
     t = np.arange(0.0, 11.0, 1e-3)
     delta = np.radians(rate_deg_s) * t
@@ -232,3 +241,29 @@ def test_the_new_programs_run_from_the_fmus_parameters_alone(fmu_path, variables
     mid = (a["time"] > 2.0) & (a["time"] < 19.0)
     assert np.sqrt(np.mean(a[out[0]][mid] ** 2)) == pytest.approx(0.05, rel=0.1)
     assert not np.allclose(a[out[0]], b[out[0]])
+
+
+def test_iso_7401_step_and_frequency_response_are_the_bicycle_models(fmu):
+    from scipy import signal
+    u = 80 / 3.6
+    base = linear_car(fmu, u)
+    base.pop("vehicle.initialSpeed")
+    r = iso7401(fmu, None, u, base)
+    assert r.steady_ay == pytest.approx(4.0, rel=0.01)
+    A, B, ratio, L, K = bicycle_model(fmu, base, u)
+    yaw = signal.StateSpace(A, B, np.array([[0.0, 1.0]]), np.array([[0.0]]))
+    assert r.yaw_rate_gain == pytest.approx(u / (L + K * u * u) / ratio, rel=0.02)
+    # The same step through the bicycle model: response time (50 % steer to 90 % yaw rate).
+    t = np.arange(0.0, 5.0, 1e-3)
+    amp = math.radians(r.step_amplitude_deg)
+    rate = math.radians(500.0)
+    _, y, _ = signal.lsim(yaw, np.minimum(rate * t, amp), t)
+    _, t90, _, _ = response_times(t, y, 0.5 * amp / rate)
+    assert r.yaw_response_time_s == pytest.approx(t90, rel=0.15)
+    # Frequency response up to 1 Hz, where roll and tyre lag still add little: gain and phase.
+    for f in (0.2, 0.5, 1.0):
+        hb = np.linalg.solve(2j * np.pi * f * np.eye(2) - A, B)[1, 0]  # yaw rate over steering
+        for mag, phase in (r.pulse[f], r.random[f]):
+            assert mag == pytest.approx(abs(hb), rel=0.04), f
+            assert phase == pytest.approx(math.degrees(np.angle(hb)), abs=3.0), f
+    assert r.random_coherence_min > 0.95
