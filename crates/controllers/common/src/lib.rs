@@ -5,6 +5,7 @@
 //! out), so the wiring reads the same in every tool.
 
 pub mod harness;
+pub mod package;
 
 use fmi2::model::DefaultExperiment;
 use fmi2::variable::{
@@ -199,10 +200,10 @@ pub fn time<M>(vr: u32, get: fn(&M) -> f64) -> Variable<M> {
 }
 
 /// A Real row over one field of the model: `real_field!(vr, name, kind, units, (min, max),
-/// description, a.b)` reads and writes `model.a.b`.
+/// description, a.b)` reads and writes `model.a.b` (also `a.b[k]`).
 #[macro_export]
 macro_rules! real_field {
-    ($vr:expr, $name:expr, $kind:expr, $units:expr, $range:expr, $desc:expr, $($f:ident).+) => {
+    ($vr:expr, $name:expr, $kind:expr, $units:expr, $range:expr, $desc:expr, $($f:tt)+) => {
         $crate::real(
             $vr,
             $name,
@@ -210,9 +211,9 @@ macro_rules! real_field {
             $units,
             $range,
             $desc,
-            |m| m.$($f).+,
+            |m| m.$($f)+,
             |m, v| {
-                m.$($f).+ = v;
+                m.$($f)+ = v;
                 Ok(())
             },
         )
