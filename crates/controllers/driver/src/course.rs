@@ -91,24 +91,28 @@ pub fn iso3888_1(w: f64) -> Vec<Lane> {
     ]
 }
 
-/// The reference line through a lane-change track: each lane's centre, joined from the
-/// middle of one lane to the middle of the next by a half cosine (continuous heading and
-/// curvature bounded by pi^2 dy / (2 dx^2)). A preview driver cuts the joins; the lanes,
-/// not this line, are what the cones judge.
-fn lane_line(lanes: &[Lane], x: f64) -> f64 {
+/// The reference line through a lane-change track: each lane's centre, joined by a half
+/// cosine (continuous heading, curvature at most pi^2 dy / (2 dx^2)) that starts `overlap`
+/// before the end of one lane and ends `overlap` after the start of the next (at most
+/// their middles): a driver starts a lane change inside the lane it leaves. A preview
+/// driver cuts the joins further; the lanes, not this line, are what the cones judge.
+fn lane_line(lanes: &[Lane], overlap: f64, x: f64) -> f64 {
     let mid = |l: &Lane| 0.5 * (l.x0 + l.x1);
-    if x <= mid(&lanes[0]) {
-        return lanes[0].centre();
-    }
+    let mut y = lanes[0].centre();
     for pair in lanes.windows(2) {
         let (a, b) = (&pair[0], &pair[1]);
-        if x <= mid(b) {
-            let xi = (x - mid(a)) / (mid(b) - mid(a));
-            let s = 0.5 * (1.0 - (std::f64::consts::PI * xi).cos());
+        let x0 = (a.x1 - overlap).max(mid(a));
+        let x1 = (b.x0 + overlap).min(mid(b));
+        if x <= x0 {
+            return y;
+        }
+        if x < x1 {
+            let s = 0.5 * (1.0 - (std::f64::consts::PI * (x - x0) / (x1 - x0)).cos());
             return a.centre() + (b.centre() - a.centre()) * s;
         }
+        y = b.centre();
     }
-    lanes[lanes.len() - 1].centre()
+    y
 }
 
 /// A course: the path as points with their stations (arc length from the first point),
@@ -163,16 +167,17 @@ impl Course {
         })
     }
 
-    /// A lane-change track `entry` metres ahead of the origin, its cones of base radius
+    /// A lane-change track `entry` metres ahead of the origin, the line's lane changes
+    /// starting and ending `overlap` inside the lanes, its cones of base radius
     /// `cone_radius` outside each lane boundary (tangent to it, as ISO 3888 places them),
     /// at both ends of each lane and at most 3 m apart between.
-    pub fn lane_change(lanes: Vec<Lane>, entry: f64, cone_radius: f64) -> Course {
+    pub fn lane_change(lanes: Vec<Lane>, entry: f64, overlap: f64, cone_radius: f64) -> Course {
         let end = lanes[lanes.len() - 1].x1;
         let n = ((entry + end + 2.0 * LEAD) / SAMPLE).ceil() as usize;
         let points = (0..=n)
             .map(|k| {
                 let x = -LEAD + k as f64 * SAMPLE;
-                [x, lane_line(&lanes, x - entry)]
+                [x, lane_line(&lanes, overlap, x - entry)]
             })
             .collect();
         let mut c = Course::from_points(points, LEAD + entry, end).expect("a sampled line");

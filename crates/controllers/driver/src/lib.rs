@@ -58,6 +58,7 @@ pub struct Params {
     pub entry: f64,
     pub radius: f64,
     pub laps: f64,
+    pub overlap: f64,
     pub cone_radius: f64,
     pub width: f64,
     pub length: f64,
@@ -88,6 +89,7 @@ impl Default for Params {
             entry: 30.0,
             radius: 40.0,
             laps: 1.0,
+            overlap: 6.0,
             cone_radius: 0.15,
             width: 1.8,
             length: 4.5,
@@ -227,6 +229,8 @@ fn table() -> Vec<Variable<Driver>> {
             }),
         real_field!(5, "course.laps", Parameter, cc::NONE, (Some(0.01), Some(1000.0)),
             "Constant radius course: laps of the circle", p.laps),
+        real_field!(27, "course.changeOverlap", Parameter, cc::M, (Some(0.0), Some(100.0)),
+            "ISO 3888 line: how far inside a lane the lane change starts, and after the next lane's start it ends", p.overlap),
         real_field!(6, "course.coneRadius", Parameter, cc::M, (Some(0.0), Some(1.0)),
             "Base radius of the cones, placed tangent to the lane boundaries", p.cone_radius),
         real_field!(7, "vehicle.width", Parameter, cc::M, (Some(0.5), Some(5.0)),
@@ -369,8 +373,8 @@ impl Driver {
     fn build_course(&self) -> Result<Course, String> {
         let p = &self.p;
         Ok(match p.course {
-            1 => Course::lane_change(course::iso3888_1(p.width), p.entry, p.cone_radius),
-            2 => Course::lane_change(course::iso3888_2(p.width), p.entry, p.cone_radius),
+            1 => Course::lane_change(course::iso3888_1(p.width), p.entry, p.overlap, p.cone_radius),
+            2 => Course::lane_change(course::iso3888_2(p.width), p.entry, p.overlap, p.cone_radius),
             3 => Course::constant_radius(p.radius, p.entry, p.laps),
             _ => Course::from_csv(&self.course_file()?).map_err(|e| format!("course.file: {e}"))?,
         })
