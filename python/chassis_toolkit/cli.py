@@ -1,4 +1,4 @@
-"""Command line: `chassis simulate | handling | ride | study | info | compare | sweep | batch`.
+"""Command line: `chassis simulate | handling | ride | study | info | compare | sweep | batch | cosim`.
 
 Every bad input ends with `chassis: error: ...` on stderr and exit code 2; Ctrl-C with exit
 code 130. Output files are written whole or not at all (report.atomic)."""
@@ -9,6 +9,7 @@ from pathlib import Path
 
 from . import units
 from .batch_cli import add_commands
+from .cosim_cli import add_cosim
 from .fmu import ChassisFMU, ToolkitError
 from .report import plot_bode, plot_run, plot_transmissibility, write_csv, write_json
 from .simulate import MANOEUVRES, iso_class, simulate, vehicle_values
@@ -274,6 +275,7 @@ def build_parser():
     i.set_defaults(func=cmd_info)
 
     add_commands(sub)  # compare, sweep, batch
+    add_cosim(sub)
     return p
 
 

@@ -352,3 +352,82 @@ def cosimulate(system, stop_time=None, step=None, record=(), parameters=None):
     frame = pd.DataFrame(np.array(rows), columns=columns)
     frame.attrs["units"] = {"time": "s", **{f"{c}.{name}": fmus[c].var(name).unit or "" for c, name in sampled}}
     return CosimResult(frame, stopped_at, reason)
+
+
+# What the report reads, by the model identifier of a component.
+_REPORTED = {
+    "Driver": ["course.coneHits", "path.maxAbsCrossTrackError", "course.finished", "path.crossTrackError"],
+    "ESC": ["esc.active"],
+    "Skyhook": [],
+    "Chassis": ["body.az", "body.yawRate", "body.Y", "monitor.maxAbsSideslip", "monitor.swd.yawRateRatio1000",
+                "monitor.swd.yawRateRatio1750", "monitor.swd.lateralDisplacement", "monitor.swd.time1000",
+                "monitor.swd.time1750", "monitor.swd.timeLateralDisplacement", "manoeuvre.kind",
+                "steer.appliedSteeringWheelAngle"] + [f"tyre.{c}.Fz" for c in ("fl", "fr", "rl", "rr")],
+}
+RIDE_SETTLE_S = 2.0  # as the toolkit's ride analysis: the first seconds are the road's fade-in
+
+
+def identifiers(system):
+    """{component: model identifier}."""
+    return {c.name: ChassisFMU(c.fmu).md.coSimulation.modelIdentifier for c in system.components}
+
+
+def report_record(system):
+    """The variables `report` needs, as `component.name`."""
+    return [f"{c}.{n}" for c, ident in identifiers(system).items() for n in _REPORTED.get(ident, [])]
+
+
+def report(system, result):
+    """The figures of a run by what the system holds: a Driver's cone hits and largest
+    cross-track error, a sine with dwell's FMVSS 126 criteria (from the Chassis monitors),
+    the ISO 2631-1 weighted RMS body acceleration and the dynamic tyre load (RMS of F_z about
+    its mean over the mean, past the road's fade-in) on a road. {label: value} and lines."""
+    from .ride import weighted_rms
+    from .simulate import SWD_DISPLACEMENT, SWD_GVWR_LIGHT, SWD_RATIO_LIMITS
+    f = result.frame
+    out, lines = {}, []
+    t_end = float(f["time"].iloc[-1])
+    ended = "" if result.stopped_at is None else f" (ended early: {result.reason})"
+    lines.append(f"{'system':<28} {system.name}: {system.description}")
+    lines.append(f"{'run':<28} 0 to {t_end:.3f} s at a {system.step * 1e3:g} ms communication step{ended}")
+    ids = identifiers(system)
+    chassis = next((c for c, i in ids.items() if i == "Chassis"), None)
+    for c, ident in ids.items():
+        if ident == "Driver":
+            hits = int(result.final(f"{c}.course.coneHits"))
+            e = result.final(f"{c}.path.maxAbsCrossTrackError")
+            done = bool(result.final(f"{c}.course.finished"))
+            out.update({"cone_hits": hits, "max_abs_cross_track_error_m": e, "course_finished": done})
+            lines.append(f"{'cone hits':<28} {hits}")
+            lines.append(f"{'max |cross-track error|':<28} {e:.3f} m (CG from the driver's line, in the course)")
+            if not done:
+                lines.append(f"{'course':<28} not finished by the end of the run")
+        if ident == "Skyhook" and chassis:
+            sel = f["time"] > RIDE_SETTLE_S
+            aw = weighted_rms(f[f"{chassis}.body.az"][sel].to_numpy(), system.step)
+            fz = np.array([f[f"{chassis}.tyre.{w}.Fz"][sel].to_numpy() for w in ("fl", "fr", "rl", "rr")])
+            dyn = fz.std(axis=1) / fz.mean(axis=1)
+            out.update({"weighted_rms_az_m_s2": aw, "dynamic_tyre_load": dict(zip(("fl", "fr", "rl", "rr"), dyn))})
+            lines.append(f"{'ISO 2631-1 a_w':<28} {aw:.3f} m/s2 (vertical, W_k, after {RIDE_SETTLE_S:g} s)")
+            lines.append(f"{'dynamic tyre load':<28} " + ", ".join(f"{w} {x:.3f}" for w, x in zip(("fl", "fr", "rl", "rr"), dyn))
+                         + " (RMS of F_z about its mean / mean)")
+    if chassis and ChassisFMU(system.component(chassis).fmu).item_name(
+            "manoeuvre.kind", int(result.final(f"{chassis}.manoeuvre.kind"))) == "sineWithDwell":
+        r1, r2 = result.final(f"{chassis}.monitor.swd.yawRateRatio1000"), result.final(f"{chassis}.monitor.swd.yawRateRatio1750")
+        y = result.final(f"{chassis}.monitor.swd.lateralDisplacement")
+        mass = ChassisFMU(system.component(chassis).fmu).values(
+            {k: v for k, v in system.component(chassis).parameters.items()}, ["vehicle.mass"])["vehicle.mass"]
+        limit_y = SWD_DISPLACEMENT[mass <= SWD_GVWR_LIGHT]
+        known = all(t_end >= result.final(f"{chassis}.monitor.swd.{n}") - 1e-9
+                    for n in ("time1000", "time1750", "timeLateralDisplacement"))
+        crit = [("SWD yaw ratio 1.0 s", r1, r1 <= SWD_RATIO_LIMITS[0], f"<= {SWD_RATIO_LIMITS[0]:.2f}"),
+                ("SWD yaw ratio 1.75 s", r2, r2 <= SWD_RATIO_LIMITS[1], f"<= {SWD_RATIO_LIMITS[1]:.2f}"),
+                ("SWD lateral disp.", y, y >= limit_y, f">= {limit_y:.2f} m at 1.07 s")]
+        for name, x, ok, limit in crit:
+            lines.append(f"{name:<28} {x:.3f} (FMVSS 126: {limit}) {'pass' if ok else 'FAIL'}")
+        verdict = "PASS" if known and all(ok for _, _, ok, _ in crit) else "FAIL"
+        out.update({"swd_yaw_rate_ratio_1000": r1, "swd_yaw_rate_ratio_1750": r2, "swd_lateral_displacement_m": y,
+                    "fmvss126": verdict if known else None})
+        lines.append(f"{'FMVSS 126 criteria':<28} " + (verdict if known else "n/a: the run ended before they were known")
+                     + " (GVWR taken as the vehicle mass)")
+    return out, lines
