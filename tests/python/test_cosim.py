@@ -1,0 +1,152 @@
+"""Co-simulation of Chassis.fmu with the controller FMUs through the SSP files of systems/:
+the closed-loop results the field checks, and each file run by the toolkit's runner and by
+fmpy's simulate_ssp against a plain FMU2Slave loop written here."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy.fmi2 import FMU2Slave
+from fmpy.ssp.simulation import simulate_ssp
+
+from chassis_toolkit.cosim import cosimulate, fmpy_parameter_set, read_ssp, report, report_record
+from chassis_toolkit.fmu import ChassisFMU
+
+ROOT = Path(__file__).resolve().parents[2]
+SYSTEMS = ROOT / "systems"
+FILES = ["driver_dlc.ssp", "esc_swd.ssp", "skyhook_ride.ssp", "all.ssp"]
+
+
+def ssp(name):
+    path = SYSTEMS / name
+    if not path.exists():
+        pytest.fail(f"{path} is missing: build it with tools/build-fmu")
+    return path
+
+
+def run(name, **kw):
+    system = read_ssp(ssp(name))
+    res = cosimulate(system, record=report_record(system), **kw)
+    return system, res, report(system, res)[0]
+
+
+def test_sine_with_dwell_fails_fmvss126_without_esc_and_passes_with_it():
+    """The passenger car at 80 km/h, 6.5 A: without ESC it spins (yaw-rate ratios 0.94 and
+    0.87, as `chassis simulate` gives alone); with the ESC in the loop all three criteria
+    pass: ratios <= 0.35 and <= 0.20, lateral displacement >= 1.83 m at 1.07 s."""
+    _, off_res, off = run("esc_swd.ssp", parameters={"esc.esc.enabled": False})
+    assert off_res.stopped_at is None
+    assert off["swd_yaw_rate_ratio_1000"] > 0.35
+    assert off["fmvss126"] == "FAIL"
+    _, on_res, on = run("esc_swd.ssp")
+    assert on_res.stopped_at is None
+    assert on["swd_yaw_rate_ratio_1000"] <= 0.35
+    assert on["swd_yaw_rate_ratio_1750"] <= 0.20
+    assert on["swd_lateral_displacement_m"] >= 1.83
+    assert on["fmvss126"] == "PASS"
+    # The ESC brakes (one wheel at a time) and the vehicle stays within 6 deg of body slip.
+    assert on_res.final("chassis.monitor.maxAbsSideslip") < np.radians(6.0)
+    assert off_res.final("chassis.monitor.maxAbsSideslip") > np.radians(20.0)
+
+
+def test_skyhook_lowers_the_weighted_body_acceleration_on_a_class_c_road():
+    """ISO 8608 class C at 72 km/h: the skyhook lowers the ISO 2631-1 weighted RMS vertical
+    body acceleration by at least 30 % against the passive dampers (Karnopp's skyhook; the
+    overview seed quotes 20-30 % in simulations), at the price of a larger dynamic tyre load."""
+    _, passive_res, passive = run("skyhook_ride.ssp", parameters={"skyhook.skyhook.enabled": False})
+    _, sky_res, sky = run("skyhook_ride.ssp")
+    assert passive_res.stopped_at is None and sky_res.stopped_at is None
+    drop = 1.0 - sky["weighted_rms_az_m_s2"] / passive["weighted_rms_az_m_s2"]
+    print(f"a_w passive {passive['weighted_rms_az_m_s2']:.3f} m/s2, skyhook {sky['weighted_rms_az_m_s2']:.3f} m/s2 "
+          f"({100 * drop:.1f} % lower); dynamic tyre load passive {passive['dynamic_tyre_load']}, "
+          f"skyhook {sky['dynamic_tyre_load']}")
+    assert drop >= 0.30
+    for w in ("fl", "fr", "rl", "rr"):
+        assert 0.0 < passive["dynamic_tyre_load"][w] < sky["dynamic_tyre_load"][w] < 1.0
+    # Passive here is the Chassis alone: damperScale 1 changes nothing.
+    chassis = ChassisFMU(read_ssp(ssp("skyhook_ride.ssp")).component("chassis").fmu)
+    alone = chassis.run({k: chassis.check_value(k, v) for k, v in
+                         read_ssp(ssp("skyhook_ride.ssp")).component("chassis").parameters.items()},
+                        3.0, ["body.az"], 1e-3)
+    assert np.array_equal(np.asarray(alone["body.az"]), passive_res.frame["chassis.body.az"].to_numpy()[:3001])
+
+
+def _loop(system, stop_time, fmpy_semantics=False):
+    """The same system stepped by hand with FMU2Slave: every FMU from t to t + h on the
+    inputs of t, then the connections. `fmpy_semantics`: as fmpy's simulate_ssp does it
+    (inputs start at 0 and each sample is labelled with its step's start time)."""
+    fmus = {c.name: ChassisFMU(c.fmu) for c in system.components}
+    slaves = {}
+    for c in system.components:
+        f = fmus[c.name]
+        s = FMU2Slave(guid=f.md.guid, unzipDirectory=str(f.dir), modelIdentifier=f.md.coSimulation.modelIdentifier,
+                      instanceName=c.name)
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        for name, value in c.parameters.items():
+            v = f.var(name)
+            x = f.check_value(name, value)
+            {"Real": s.setReal, "Integer": s.setInteger, "Enumeration": s.setInteger, "Boolean": s.setBoolean}[
+                v.type]([v.valueReference], [x])
+        s.enterInitializationMode()
+        slaves[c.name] = s
+    for s in slaves.values():
+        s.exitInitializationMode()
+    vr = lambda comp, name: fmus[comp].var(name).valueReference  # noqa: E731
+    outs = sorted({(a, o) for a, o, _, _ in system.connections})
+
+    def get():
+        return {(a, o): slaves[a].getReal([vr(a, o)])[0] for a, o in outs}
+
+    def put(values):
+        for a, o, b, i in system.connections:
+            slaves[b].setReal([vr(b, i)], [values[(a, o)]])
+
+    h = system.step
+    rows = []
+    if fmpy_semantics:
+        put({k: 0.0 for k in outs})
+    else:
+        v = get()
+        put(v)
+        rows.append((0.0, v))
+    t = 0.0
+    for k in range(int(round(stop_time / h))):
+        tk = t if fmpy_semantics else k * h
+        for s in slaves.values():
+            s.doStep(tk, h)
+        v = get()
+        put(v)
+        rows.append((tk if fmpy_semantics else (k + 1) * h, v))
+        t += h
+    for s in slaves.values():
+        s.terminate()
+        s.freeInstance()
+    return rows, outs
+
+
+@pytest.mark.parametrize("name", FILES)
+def test_ssp_file_runs_as_the_fmu2slave_loop(name):
+    """Each SSP file through the toolkit's runner gives the hand loop's results to 1e-9
+    (the same arithmetic: bit-identical); the same file through fmpy's simulate_ssp (given
+    the file's bindings as a parameter set, its gaps) gives the hand loop with fmpy's
+    semantics to 1e-9. 0.3 s of each."""
+    system = read_ssp(ssp(name))
+    stop = 0.3
+    rows, outs = _loop(system, stop)
+    res = cosimulate(system, stop_time=stop)
+    assert len(res.frame) == len(rows)
+    assert np.allclose(res.frame["time"], [t for t, _ in rows], rtol=0, atol=1e-12)
+    for a, o in outs:
+        mine = res.frame[f"{a}.{o}"].to_numpy()
+        hand = np.array([v[(a, o)] for _, v in rows])
+        assert np.allclose(mine, hand, rtol=0, atol=1e-9), f"{a}.{o}"
+    moved = [f"{a}.{o}" for a, o in outs if np.ptp(res.frame[f"{a}.{o}"]) > 0]
+    assert moved, "nothing moved in the system"
+
+    fmpy_rows, _ = _loop(system, stop, fmpy_semantics=True)
+    theirs = simulate_ssp(str(ssp(name)), stop_time=stop, step_size=system.step,
+                          parameter_set=fmpy_parameter_set(system))
+    assert len(theirs) == len(fmpy_rows)
+    for a, o in outs:
+        hand = np.array([v[(a, o)] for _, v in fmpy_rows])
+        assert np.allclose(theirs[f"{a}.{o}"], hand, rtol=0, atol=1e-9), f"fmpy {a}.{o}"
