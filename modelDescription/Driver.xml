@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Driver" guid="{c21dedc9-2e39-500a-e132-3ce3f65bbcb8}" description="Path-following driver: preview pure pursuit with a steering-robot rate limit, PI speed control through the wheel torques; ISO 3888-1/-2, constant radius or CSV courses with cross-track error and cone hits" author="Chassis.fmu project" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Driver" guid="{390757cb-189d-ab2c-e5dc-9aa10f069d5b}" description="Path-following driver: preview pure pursuit with a steering-robot rate limit, PI speed control through the wheel torques; ISO 3888-1/-2, constant radius or CSV courses with cross-track error and cone hits" author="Chassis.fmu project" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Driver" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -85,170 +85,176 @@
       <Real min="0.01" max="1000" start="1"/>
     </ScalarVariable>
     <!-- 7 -->
+    <ScalarVariable name="course.changeOverlap" valueReference="27" description="ISO 3888 line: how far before a lane&apos;s end the lane change starts, and after the next lane&apos;s start it ends" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-20" max="100" start="2"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="course.laneMargin" valueReference="28" description="ISO 3888 line: margin it keeps inside the near boundary of a lane it changes into (at most to the centre)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="5" start="0.3"/>
+    </ScalarVariable>
+    <!-- 9 -->
     <ScalarVariable name="course.coneRadius" valueReference="6" description="Base radius of the cones, placed tangent to the lane boundaries" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1" start="0.15"/>
     </ScalarVariable>
-    <!-- 8 -->
+    <!-- 10 -->
     <ScalarVariable name="vehicle.width" valueReference="7" description="Vehicle width W: sizes the ISO 3888 lanes and the footprint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.5" max="5" start="1.8"/>
     </ScalarVariable>
-    <!-- 9 -->
+    <!-- 11 -->
     <ScalarVariable name="vehicle.length" valueReference="8" description="Vehicle length of the footprint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.5" max="30" start="4.5"/>
     </ScalarVariable>
-    <!-- 10 -->
+    <!-- 12 -->
     <ScalarVariable name="vehicle.cgToFrontEnd" valueReference="9" description="Distance from the CG forward to the front end of the footprint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="30" start="2.1"/>
     </ScalarVariable>
-    <!-- 11 -->
+    <!-- 13 -->
     <ScalarVariable name="vehicle.wheelbase" valueReference="10" description="Wheelbase of the pure-pursuit bicycle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.5" max="20" start="2.7"/>
     </ScalarVariable>
-    <!-- 12 -->
+    <!-- 14 -->
     <ScalarVariable name="steer.ratio" valueReference="11" description="Steering ratio, steering-wheel angle / road-wheel angle" causality="parameter" variability="fixed" initial="exact">
       <Real min="1" max="100" start="16"/>
     </ScalarVariable>
-    <!-- 13 -->
+    <!-- 15 -->
     <ScalarVariable name="vehicle.mass" valueReference="12" description="Mass that turns the acceleration command into wheel torques" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1" max="1000000" start="1500"/>
     </ScalarVariable>
-    <!-- 14 -->
+    <!-- 16 -->
     <ScalarVariable name="wheel.rollingRadius" valueReference="13" description="Rolling radius that turns forces into wheel torques" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="3" start="0.3"/>
     </ScalarVariable>
-    <!-- 15 -->
+    <!-- 17 -->
     <ScalarVariable name="drive.frontShare" valueReference="14" description="Share of the drive torque on the front wheels (0 = rear-wheel drive)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 16 -->
+    <!-- 18 -->
     <ScalarVariable name="brake.frontShare" valueReference="15" description="Share of the brake torque on the front wheels" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <!-- 17 -->
-    <ScalarVariable name="steer.previewTime" valueReference="16" description="Preview time: the aim point is speed x this ahead" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s" min="0" max="10" start="0.6"/>
-    </ScalarVariable>
-    <!-- 18 -->
-    <ScalarVariable name="steer.minPreview" valueReference="17" description="Shortest preview distance" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.01" max="100" start="4"/>
-    </ScalarVariable>
     <!-- 19 -->
+    <ScalarVariable name="steer.previewTime" valueReference="16" description="Preview time: the aim point is speed x this ahead" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0" max="10" start="0.4"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="steer.minPreview" valueReference="17" description="Shortest preview distance" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" min="0.01" max="100" start="2"/>
+    </ScalarVariable>
+    <!-- 21 -->
     <ScalarVariable name="steer.maxRate" valueReference="18" description="Steering robot&apos;s largest steering-wheel rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.01" max="100" start="17.453292519943297"/>
     </ScalarVariable>
-    <!-- 20 -->
+    <!-- 22 -->
     <ScalarVariable name="steer.maxAngle" valueReference="19" description="Largest steering-wheel angle either way" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.01" max="20" start="9.42477796076938"/>
     </ScalarVariable>
-    <!-- 21 -->
+    <!-- 23 -->
     <ScalarVariable name="speed.target" valueReference="20" description="Target speed" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="0" max="100" start="22.22222222222222"/>
     </ScalarVariable>
-    <!-- 22 -->
+    <!-- 24 -->
     <ScalarVariable name="speed.kp" valueReference="21" description="Speed control proportional gain (acceleration per speed error)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="100" start="2"/>
     </ScalarVariable>
-    <!-- 23 -->
+    <!-- 25 -->
     <ScalarVariable name="speed.ki" valueReference="22" description="Speed control integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0" max="100" start="0.5"/>
     </ScalarVariable>
-    <!-- 24 -->
+    <!-- 26 -->
     <ScalarVariable name="speed.maxAcceleration" valueReference="23" description="Largest commanded acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="50" start="4"/>
     </ScalarVariable>
-    <!-- 25 -->
+    <!-- 27 -->
     <ScalarVariable name="speed.maxDeceleration" valueReference="24" description="Largest commanded deceleration (brakes)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="50" start="8"/>
     </ScalarVariable>
-    <!-- 26 -->
+    <!-- 28 -->
     <ScalarVariable name="speed.coastInCourse" valueReference="25" description="Release drive and brakes from the course start on (ISO 3888-2: throttle released at the entry)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 27 -->
+    <!-- 29 -->
     <ScalarVariable name="course.length" valueReference="26" description="Length of the judged part of the course (gates, circle laps, the file&apos;s path)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 28 -->
+    <!-- 30 -->
     <ScalarVariable name="body.X" valueReference="30" description="Global X of the CG (Chassis body.X)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- 29 -->
+    <!-- 31 -->
     <ScalarVariable name="body.Y" valueReference="31" description="Global Y of the CG (Chassis body.Y)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- 30 -->
+    <!-- 32 -->
     <ScalarVariable name="body.heading" valueReference="32" description="Heading, positive turning left (Chassis body.heading)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <!-- 31 -->
+    <!-- 33 -->
     <ScalarVariable name="body.speed" valueReference="33" description="Horizontal speed (Chassis body.speed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0"/>
     </ScalarVariable>
-    <!-- 32 -->
+    <!-- 34 -->
     <ScalarVariable name="steer.steeringWheelAngle" valueReference="40" description="Steering-wheel angle command, positive steers left (Chassis input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 35 -->
     <ScalarVariable name="path.crossTrackError" valueReference="49" description="Distance of the CG from the path, positive left of it" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 36 -->
     <ScalarVariable name="path.maxAbsCrossTrackError" valueReference="50" description="Largest |cross-track error| within the judged part of the course so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 37 -->
     <ScalarVariable name="course.station" valueReference="51" description="Course progress: distance along the path from the course start (negative before it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 38 -->
     <ScalarVariable name="path.headingError" valueReference="52" description="Heading minus path direction, positive pointing left of the path" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 39 -->
     <ScalarVariable name="course.coneHits" valueReference="53" description="Cones the footprint has touched so far (each counted once)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 40 -->
     <ScalarVariable name="course.finished" valueReference="54" description="The CG has passed the end of the judged part" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 41 -->
     <ScalarVariable name="wheel.fl.driveTorque" valueReference="41" description="Drive torque command, positive drives forward (Chassis input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 42 -->
     <ScalarVariable name="wheel.fl.brakeTorque" valueReference="45" description="Brake torque command, &gt;= 0 (Chassis input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 43 -->
     <ScalarVariable name="wheel.fr.driveTorque" valueReference="42" description="Drive torque command, positive drives forward (Chassis input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 44 -->
     <ScalarVariable name="wheel.fr.brakeTorque" valueReference="46" description="Brake torque command, &gt;= 0 (Chassis input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 45 -->
     <ScalarVariable name="wheel.rl.driveTorque" valueReference="43" description="Drive torque command, positive drives forward (Chassis input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 46 -->
     <ScalarVariable name="wheel.rl.brakeTorque" valueReference="47" description="Brake torque command, &gt;= 0 (Chassis input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 47 -->
     <ScalarVariable name="wheel.rr.driveTorque" valueReference="44" description="Drive torque command, positive drives forward (Chassis input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 48 -->
     <ScalarVariable name="wheel.rr.brakeTorque" valueReference="48" description="Brake torque command, &gt;= 0 (Chassis input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
@@ -262,11 +268,11 @@
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="27"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
+      <Unknown index="29"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
@@ -280,6 +286,8 @@
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

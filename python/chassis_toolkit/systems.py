@@ -1,7 +1,7 @@
 """The project's connected systems, written as SSP files to `systems/` by the build
 (`python -m chassis_toolkit.systems [OUT_DIR]`, run by tools/build-fmu):
 
-- `driver_dlc.ssp`: Chassis + Driver, the ISO 3888-2 double lane change at 80 km/h;
+- `driver_dlc.ssp`: Chassis + Driver, the ISO 3888-2 double lane change at 60 km/h;
 - `esc_swd.ssp`: Chassis + ESC, the FMVSS 126 sine with dwell at 80 km/h, 6.5 A;
 - `skyhook_ride.ssp`: Chassis + Skyhook on an ISO 8608 class C road at 72 km/h;
 - `all.ssp`: Chassis + Driver + ESC + Skyhook, the double lane change on the class C road.
@@ -23,7 +23,7 @@ from .simulate import G
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "fmu"
 VEHICLE = "passengerCar"
-DLC_SPEED = 80 / 3.6
+DLC_SPEED = 60 / 3.6  # the highest multiple of 5 km/h the Driver passes without a cone hit (docs/cosimulation.md)
 SWD_SPEED = 80 / 3.6
 RIDE_SPEED = 72 / 3.6
 WIDTH_OVER_TRACK = 0.25
@@ -135,10 +135,10 @@ def systems(fmu_dir=FMU_DIR):
     swd, swd_stop = chassis_swd(chassis)
     k_us = understeer_gradient(chassis, SWD_SPEED)
     ch, dr, es, sk = (fmu_path(n, fmu_dir) for n in ("Chassis", "Driver", "ESC", "Skyhook"))
-    dlc_stop = 5.0
+    dlc_stop = 6.5  # the 30 m entry, the 61 m track and 10 m beyond at 60 km/h
     return {
         "driver_dlc.ssp": System(
-            "driver_dlc", "ISO 3888-2 double lane change at 80 km/h, passenger car, Driver in the loop",
+            "driver_dlc", "ISO 3888-2 double lane change at 60 km/h, passenger car, Driver in the loop",
             [Component("chassis", ch, chassis_driven(DLC_SPEED)),
              Component("driver", dr, driver_parameters(v, DLC_SPEED))],
             wire_driver("driver"), dlc_stop, STEP),
@@ -151,7 +151,7 @@ def systems(fmu_dir=FMU_DIR):
             [Component("chassis", ch, chassis_ride(RIDE_SPEED)), Component("skyhook", sk, skyhook_parameters(v))],
             wire_skyhook("skyhook"), 12.0, STEP),
         "all.ssp": System(
-            "all", "ISO 3888-2 double lane change at 80 km/h on an ISO 8608 class C road: Driver, ESC and Skyhook",
+            "all", "ISO 3888-2 double lane change at 60 km/h on an ISO 8608 class C road: Driver, ESC and Skyhook",
             [Component("chassis", ch, {**chassis_driven(DLC_SPEED), "road.profile": "iso8608", "road.iso.class": 3}),
              Component("driver", dr, driver_parameters(v, DLC_SPEED)),
              Component("esc", es, esc_parameters(v, k_us)),

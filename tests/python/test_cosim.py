@@ -150,3 +150,21 @@ def test_ssp_file_runs_as_the_fmu2slave_loop(name):
     for a, o in outs:
         hand = np.array([v[(a, o)] for _, v in fmpy_rows])
         assert np.allclose(theirs[f"{a}.{o}"], hand, rtol=0, atol=1e-9), f"fmpy {a}.{o}"
+
+
+def test_double_lane_change_iso3888_2_with_the_driver():
+    """ISO 3888-2 (lanes 1.1 W + 0.25, W + 1 and 1.3 W + 0.25 wide, W = 1.8 m), the
+    passenger car with the Driver in the loop and the throttle released at the entry: at
+    60 km/h no cone is touched and the CG stays within 0.45 m of the driver's line (0.384 m);
+    at 80 km/h, beyond what the car and this driver can do on this track, the run reports
+    the cones it hit."""
+    _, res, rep = run("driver_dlc.ssp")
+    assert res.stopped_at is None
+    assert rep["course_finished"]
+    assert rep["cone_hits"] == 0
+    assert 0.30 < rep["max_abs_cross_track_error_m"] < 0.45
+    fast = {"chassis.vehicle.initialSpeed": 80 / 3.6, "driver.speed.target": 80 / 3.6}
+    _, res80, rep80 = run("driver_dlc.ssp", parameters=fast)
+    assert rep80["course_finished"]
+    assert rep80["cone_hits"] >= 5
+    assert rep80["max_abs_cross_track_error_m"] > 1.0

@@ -91,28 +91,54 @@ pub fn iso3888_1(w: f64) -> Vec<Lane> {
     ]
 }
 
-/// The reference line through a lane-change track: each lane's centre, joined by a half
-/// cosine (continuous heading, curvature at most pi^2 dy / (2 dx^2)) that starts `overlap`
-/// before the end of one lane and ends `overlap` after the start of the next (at most
-/// their middles): a driver starts a lane change inside the lane it leaves. A preview
-/// driver cuts the joins further; the lanes, not this line, are what the cones judge.
-fn lane_line(lanes: &[Lane], overlap: f64, x: f64) -> f64 {
-    let mid = |l: &Lane| 0.5 * (l.x0 + l.x1);
-    let mut y = lanes[0].centre();
+/// Where the reference line runs in each lane: lane 1 (the entry) at its centre, each later
+/// lane on the side it is entered from, `margin` plus half the vehicle width `w` inside its
+/// boundary (at most at its centre): a driver aims for the near side of the lane it changes
+/// into, the shortest lane change that clears the cones.
+fn lane_targets(lanes: &[Lane], w: f64, margin: f64) -> Vec<f64> {
+    let mut y = vec![lanes[0].centre()];
     for pair in lanes.windows(2) {
+        let (a, b) = (&pair[0], &pair[1]);
+        let inset = 0.5 * w + margin;
+        let t = if b.centre() > a.centre() {
+            (b.right + inset).min(b.centre())
+        } else {
+            (b.left - inset).max(b.centre())
+        };
+        y.push(t);
+    }
+    y
+}
+
+/// The reference line through a lane-change track: each lane's target line (above), joined
+/// by a half cosine (continuous heading, curvature at most pi^2 dy / (2 dx^2)) that starts
+/// `overlap` before the end of one lane and ends `overlap` after the start of the next (at
+/// most their middles; a negative overlap starts after the lane's end, when the front of
+/// the vehicle is out of it). The lanes, not this line, are what the cones judge.
+fn lane_line(lanes: &[Lane], targets: &[f64], overlap: f64, x: f64) -> f64 {
+    let mid = |l: &Lane| 0.5 * (l.x0 + l.x1);
+    for (k, pair) in lanes.windows(2).enumerate() {
         let (a, b) = (&pair[0], &pair[1]);
         let x0 = (a.x1 - overlap).max(mid(a));
         let x1 = (b.x0 + overlap).min(mid(b));
         if x <= x0 {
-            return y;
+            return targets[k];
         }
         if x < x1 {
             let s = 0.5 * (1.0 - (std::f64::consts::PI * (x - x0) / (x1 - x0)).cos());
-            return a.centre() + (b.centre() - a.centre()) * s;
+            return targets[k] + (targets[k + 1] - targets[k]) * s;
         }
-        y = b.centre();
     }
-    y
+    targets[targets.len() - 1]
+}
+
+/// How the reference line of a lane-change track runs: the vehicle width, the margin it
+/// keeps inside a lane it changes into, and how far inside the lanes the changes start and end.
+#[derive(Clone, Copy, Debug)]
+pub struct LineShape {
+    pub width: f64,
+    pub margin: f64,
+    pub overlap: f64,
 }
 
 /// A course: the path as points with their stations (arc length from the first point),
@@ -167,17 +193,18 @@ impl Course {
         })
     }
 
-    /// A lane-change track `entry` metres ahead of the origin, the line's lane changes
-    /// starting and ending `overlap` inside the lanes, its cones of base radius
+    /// A lane-change track `entry` metres ahead of the origin, its reference line shaped by
+    /// `line`, its cones of base radius
     /// `cone_radius` outside each lane boundary (tangent to it, as ISO 3888 places them),
     /// at both ends of each lane and at most 3 m apart between.
-    pub fn lane_change(lanes: Vec<Lane>, entry: f64, overlap: f64, cone_radius: f64) -> Course {
+    pub fn lane_change(lanes: Vec<Lane>, entry: f64, line: LineShape, cone_radius: f64) -> Course {
         let end = lanes[lanes.len() - 1].x1;
+        let targets = lane_targets(&lanes, line.width, line.margin);
         let n = ((entry + end + 2.0 * LEAD) / SAMPLE).ceil() as usize;
         let points = (0..=n)
             .map(|k| {
                 let x = -LEAD + k as f64 * SAMPLE;
-                [x, lane_line(&lanes, overlap, x - entry)]
+                [x, lane_line(&lanes, &targets, line.overlap, x - entry)]
             })
             .collect();
         let mut c = Course::from_points(points, LEAD + entry, end).expect("a sampled line");

@@ -59,6 +59,7 @@ pub struct Params {
     pub radius: f64,
     pub laps: f64,
     pub overlap: f64,
+    pub margin: f64,
     pub cone_radius: f64,
     pub width: f64,
     pub length: f64,
@@ -89,7 +90,8 @@ impl Default for Params {
             entry: 30.0,
             radius: 40.0,
             laps: 1.0,
-            overlap: 6.0,
+            overlap: 2.0,
+            margin: 0.3,
             cone_radius: 0.15,
             width: 1.8,
             length: 4.5,
@@ -100,8 +102,8 @@ impl Default for Params {
             wheel_radius: 0.3,
             drive_front_share: 0.0,
             brake_front_share: 0.7,
-            preview_time: 0.6,
-            min_preview: 4.0,
+            preview_time: 0.4,
+            min_preview: 2.0,
             max_rate: 1000f64.to_radians(),
             max_angle: 540f64.to_radians(),
             target_speed: 80.0 / 3.6,
@@ -229,8 +231,10 @@ fn table() -> Vec<Variable<Driver>> {
             }),
         real_field!(5, "course.laps", Parameter, cc::NONE, (Some(0.01), Some(1000.0)),
             "Constant radius course: laps of the circle", p.laps),
-        real_field!(27, "course.changeOverlap", Parameter, cc::M, (Some(0.0), Some(100.0)),
-            "ISO 3888 line: how far inside a lane the lane change starts, and after the next lane's start it ends", p.overlap),
+        real_field!(27, "course.changeOverlap", Parameter, cc::M, (Some(-20.0), Some(100.0)),
+            "ISO 3888 line: how far before a lane's end the lane change starts, and after the next lane's start it ends", p.overlap),
+        real_field!(28, "course.laneMargin", Parameter, cc::M, (Some(0.0), Some(5.0)),
+            "ISO 3888 line: margin it keeps inside the near boundary of a lane it changes into (at most to the centre)", p.margin),
         real_field!(6, "course.coneRadius", Parameter, cc::M, (Some(0.0), Some(1.0)),
             "Base radius of the cones, placed tangent to the lane boundaries", p.cone_radius),
         real_field!(7, "vehicle.width", Parameter, cc::M, (Some(0.5), Some(5.0)),
@@ -372,9 +376,14 @@ impl Driver {
 
     fn build_course(&self) -> Result<Course, String> {
         let p = &self.p;
+        let line = course::LineShape {
+            width: p.width,
+            margin: p.margin,
+            overlap: p.overlap,
+        };
         Ok(match p.course {
-            1 => Course::lane_change(course::iso3888_1(p.width), p.entry, p.overlap, p.cone_radius),
-            2 => Course::lane_change(course::iso3888_2(p.width), p.entry, p.overlap, p.cone_radius),
+            1 => Course::lane_change(course::iso3888_1(p.width), p.entry, line, p.cone_radius),
+            2 => Course::lane_change(course::iso3888_2(p.width), p.entry, line, p.cone_radius),
             3 => Course::constant_radius(p.radius, p.entry, p.laps),
             _ => Course::from_csv(&self.course_file()?).map_err(|e| format!("course.file: {e}"))?,
         })

@@ -101,8 +101,8 @@ fn pi_speed_control_splits_drive_and_brake_torques() {
 /// track, the 1.8 m wide footprint (0.1 to 1.9 m) touches every cone on lane 1's left
 /// boundary (centres 1.265 m), on lane 3's right boundary (1.965 m) and on lane 5's left
 /// boundary (2.035 m), none on the right boundaries (-1.265 m): 5 per 12 m or 11 m lane (at
-/// most 3 m apart), 15 in all. The largest cross-track error is at lane 3's centre line,
-/// 3.515 m.
+/// most 3 m apart), 15 in all. The largest cross-track error is at the line through lane
+/// 3, 0.9 + 0.3 m inside its right boundary: 2.115 + 1.2 - 1 = 2.315 m.
 #[test]
 fn counts_each_touched_cone_once() {
     let d = Harness::<Driver>::new(None);
@@ -118,8 +118,7 @@ fn counts_each_touched_cone_once() {
     assert_eq!(d.get_int("course.coneHits"), 15);
     assert!(d.get_bool("course.finished"));
     let e = d.get("path.maxAbsCrossTrackError");
-    // (the perpendicular distance to the crest of a curved line, a little under 2.515 m)
-    assert!(e < 2.515 && e > 2.515 - 1e-4, "{e}");
+    assert!((e - 2.315).abs() < 1e-9, "{e}");
 }
 
 #[test]
