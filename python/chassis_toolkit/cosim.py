@@ -224,7 +224,7 @@ class _Instance:
         for name, value in component.parameters.items():
             v = fmu.var(name)
             x = fmu.check_value(name, value)
-            setters[v.type]([v.valueReference], [x.encode() if v.type == "String" else x])
+            setters[v.type]([v.valueReference], [x])
         self.slave.enterInitializationMode()
 
 

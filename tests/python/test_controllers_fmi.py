@@ -160,3 +160,29 @@ def test_bad_parameter_is_refused_with_its_range(ctrl):
     bad = {"Driver": {"course.radius": 2.0}, "ESC": {"esc.friction": 10.0}, "Skyhook": {"skyhook.cSky": -1.0}}[name]
     with pytest.raises(Exception):
         simulate_fmu(path, stop_time=0.01, start_values=bad)
+
+
+def test_driver_reads_a_course_from_its_resources():
+    """course.file relative to the FMU's resources/: the 18 m slalom shipped with Driver.fmu
+    (30 m straight, five half waves of 1.5 m, 30 m straight: 150 m of path, the whole judged)."""
+    path = str(ROOT / "fmu" / "Driver.fmu")
+    res = simulate_fmu(path, stop_time=0.01, start_values={"course.kind": 4, "course.file": "courses/slalom18.csv"},
+                       output=["course.station"])
+    md = read_model_description(path)
+    d = extract(path)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="Driver", instanceName="slalom")
+    s.instantiate()
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s.setInteger([vr["course.kind"]], [4])
+    s.setString([vr["course.file"]], ["courses/slalom18.csv"])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    length = s.getReal([vr["course.length"]])[0]
+    s.terminate()
+    s.freeInstance()
+    xs = np.arange(0.0, 150.0 + 1e-9, 0.5)
+    ys = np.where((xs > 30) & (xs <= 120), 1.5 * np.sin(np.pi * (xs - 30) / 18), 0.0)
+    expected = np.sum(np.hypot(np.diff(xs), np.diff(np.round(ys, 4))))
+    assert length == pytest.approx(expected, rel=1e-9)
+    assert res["course.station"][0] == pytest.approx(0.0, abs=1e-9)

@@ -244,11 +244,12 @@ impl Course {
     }
 
     /// A path from a CSV file: one `X,Y` pair per line in metres (global, as above), an
-    /// optional header line and `#` comments. The judged part is the whole path.
+    /// optional header line (the first line that is not a comment) and `#` comments. The judged part is the whole path.
     pub fn from_csv(path: &Path) -> Result<Course, String> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
         let mut points = Vec::new();
+        let mut header_allowed = true;
         for (k, line) in text.lines().enumerate() {
             let line = line.split('#').next().unwrap_or("").trim();
             if line.is_empty() {
@@ -256,11 +257,12 @@ impl Course {
             }
             let fields: Vec<&str> = line.split([',', ';']).map(str::trim).collect();
             let parsed: Result<Vec<f64>, _> = fields.iter().map(|f| f.parse::<f64>()).collect();
+            let allowed = std::mem::replace(&mut header_allowed, false);
             match parsed {
                 Ok(v) if v.len() >= 2 && v[0].is_finite() && v[1].is_finite() => {
                     points.push([v[0], v[1]])
                 }
-                _ if points.is_empty() && k == 0 => continue, // header line
+                _ if allowed => continue, // the header line
                 _ => {
                     return Err(format!(
                         "{} line {}: '{line}' is not a pair of finite numbers X,Y in m",
