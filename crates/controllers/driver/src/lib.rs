@@ -15,9 +15,7 @@
 //! rectangle, each cone counted once) are outputs.
 
 pub mod course;
-// The exported C symbols (crate::Chassis names the model they forward to).
-mod exports;
-use Driver as Chassis;
+fmi2::export!(Driver);
 
 use controller_common::{self as cc, real_field, Kind};
 use course::{touches, Course};

@@ -16,9 +16,7 @@
 //! `wheel.*.brakeTorque`, the requested brake plus its own. Its brake torques build up
 //! through a first-order lag (the hydraulics).
 
-// The exported C symbols (crate::Chassis names the model they forward to).
-mod exports;
-use Esc as Chassis;
+fmi2::export!(Esc);
 
 use controller_common::{self as cc, lag, real_field, Kind};
 use fmi2::model::{DefaultExperiment, InstantiateContext, Log, Model, StepError};

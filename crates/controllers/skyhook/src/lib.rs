@@ -14,9 +14,7 @@
 //! same condition. The damping asked for is held between skyhook.minScale and
 //! skyhook.maxScale times the passive damper and output as its scale.
 
-// The exported C symbols (crate::Chassis names the model they forward to).
-mod exports;
-use Skyhook as Chassis;
+fmi2::export!(Skyhook);
 
 use controller_common::{self as cc, lag, real_field, Kind, CORNERS};
 use fmi2::model::{DefaultExperiment, InstantiateContext, Log, Model, StepError};
