@@ -22,7 +22,7 @@ OWN = {
     "fmvss126": ("speed", "gvwr", "direction", "surface", "friction", "quiet"),
     "braking-in-turn": ("radius", "ay", "decelerations"),
     "split-mu": ("speed", "friction_high", "friction_low", "deceleration", "high_side"),
-    "constant-radius": ("radius", "accelerations"),
+    "constant-radius": ("radius", "accelerations", "driver"),
     "iso7401": ("speed",),
 }
 DEFAULT_SPEED = {"j266": "50 mph", "fmvss126": "80 km/h", "split-mu": "100 km/h", "iso7401": "80 km/h"}
@@ -34,7 +34,7 @@ def cmd_procedure(a: argparse.Namespace) -> None:
     if a.name not in PROCEDURES:
         raise ToolkitError(f"unknown procedure '{a.name}' (available: {', '.join(PROCEDURES)})")
     for opt in ("speed", "gvwr", "direction", "surface", "friction", "radius", "ay", "decelerations", "friction_high",
-                "friction_low", "deceleration", "high_side", "accelerations", "quiet"):
+                "friction_low", "deceleration", "high_side", "accelerations", "driver", "quiet"):
         if getattr(a, opt) not in (None, False) and opt not in OWN[a.name]:
             raise ToolkitError(f"--{opt.replace('_', '-')} is not an option of procedure {a.name}")
     fmu = ChassisFMU(a.fmu)
@@ -58,7 +58,7 @@ def cmd_procedure(a: argparse.Namespace) -> None:
         result = p.iso7401(fmu, vehicle, speed, params)
     elif a.name == "constant-radius":
         kw = {"ays": _numbers(a.accelerations, "accelerations")} if a.accelerations is not None else {}
-        result = p.constant_radius(fmu, vehicle, a.radius or 100.0, params=params, **kw)
+        result = p.constant_radius(fmu, vehicle, a.radius or 100.0, params=params, driver=a.driver or "fmu", **kw)
     elif a.name == "braking-in-turn":
         decelerations = (0.0, 2.0, 4.0, 6.0) if a.decelerations is None else _numbers(a.decelerations, "decelerations")
         result = p.braking_in_turn(fmu, vehicle, a.radius or 100.0, a.ay or 5.0, decelerations, params)
@@ -99,6 +99,8 @@ def add_procedure_command(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--ay", type=float, help="braking-in-turn: initial lateral acceleration, m/s2 (default 5)")
     s.add_argument("--decelerations", help="braking-in-turn: brake decelerations, m/s2, comma-separated "
                    "(default 0,2,4,6)")
+    s.add_argument("--driver", help="constant-radius: fmu (Driver.fmu beside the Chassis FMU, the default) or "
+                   "toolkit (a curvature controller in the toolkit)")
     s.add_argument("--friction-high", type=float, help="split-mu: friction scale of the high side (default 1)")
     s.add_argument("--friction-low", type=float, help="split-mu: friction scale of the low side (default 0.3)")
     s.add_argument("--deceleration", type=float, help="split-mu: brake deceleration, m/s2 (default 3)")

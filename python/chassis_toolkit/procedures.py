@@ -469,6 +469,7 @@ class ConstantRadiusPoint:
     radius_m: float                # reached: u / r
     roll_deg: float
     sideslip_deg: float
+    cross_track_error_m: float = 0.0   # the Driver's, positive left of the path
 
 
 @dataclass
@@ -483,21 +484,24 @@ class ConstantRadius:
     sideslip_gradient_deg_g: float = None
     fit_range: tuple = (0.0, 4.0)
     not_steady: str = None                        # the first a_y the controller could not hold, and why
+    driver: str = "fmu"                           # fmu: Driver.fmu; toolkit: the curvature controller
 
     def lines(self):
+        by = ("the Driver FMU (path following, speed through the wheel torques)" if self.driver == "fmu"
+              else "a curvature controller, speed held by the FMU")
         out = [f"vehicle              {self.vehicle}",
                f"procedure            steady-state circular driving, constant radius {self.radius_m:.0f} m (ISO 4138), "
-               "speed held in steps, steering by a curvature controller",
-               "a_y m/s2  speed km/h  steering deg  radius m  roll deg  sideslip deg"]
+               f"speed in steps, driven by {by}",
+               "a_y m/s2  speed km/h  steering deg  radius m  roll deg  sideslip deg  path error m"]
         for p in self.points:
             out.append(f"{p.ay:8.2f}  {p.speed_kmh:10.1f}  {p.steering_wheel_angle_deg:12.2f}  {p.radius_m:8.2f}  "
-                       f"{p.roll_deg:8.2f}  {p.sideslip_deg:12.2f}")
+                       f"{p.roll_deg:8.2f}  {p.sideslip_deg:12.2f}  {p.cross_track_error_m:12.3f}")
         if self.not_steady:
             out.append(f"not steady           {self.not_steady}")
         out += [f"fitted over          a_y {self.fit_range[0]:g}-{self.fit_range[1]:g} m/s2",
                 f"steering gradient    {self.steering_gradient_deg_per_ms2:.3f} deg per m/s2 at the steering wheel",
-                f"understeer gradient  {self.understeer_gradient_deg_g:.3f} deg/g (road wheels, steering ratio "
-                f"{self.steering_ratio:g})",
+                f"understeer gradient  {self.understeer_gradient_deg_g:.3f} deg/g (road wheels less L/R of the radius "
+                f"driven, steering ratio {self.steering_ratio:g})",
                 f"roll gradient        {self.roll_gradient_deg_g:.3f} deg/g",
                 f"sideslip gradient    {self.sideslip_gradient_deg_g:.3f} deg/g"]
         return out
@@ -558,13 +562,51 @@ def _hold_radius(fmu, sv, radius, ratio, wheelbase, speed):
     return a.mean(axis=0), float(np.ptp(a[:, 0]))
 
 
+# The Driver FMU's constant-radius course (ISO 4138 with a path follower): a straight entry,
+# then the circle; the point is taken over the last second of DRIVER_CIRCLE_S on the circle.
+DRIVER_ENTRY_M = 30.0
+DRIVER_CIRCLE_S = 12.0
+DRIVER_STEP = 0.005
+DRIVER_WIDTH_OVER_TRACK = 0.25  # the vehicle width the Driver's footprint needs (as systems.py)
+
+
+def _driver_point(fmu, driver_fmu, base, v, radius, u):
+    """One constant-radius point with Chassis.fmu and Driver.fmu co-simulated (the toolkit's
+    runner, fixed step over FMU2Slave): means over the last second and the steering spread."""
+    from .cosim import Component, System, cosimulate
+    from .systems import wire_driver
+    track = v["susp.front.track"]
+    driver = {"course.kind": "constantRadius", "course.radius": radius, "course.entry": DRIVER_ENTRY_M,
+              "course.laps": min(1000.0, (u * DRIVER_CIRCLE_S + 50.0) / (2 * math.pi * abs(radius))),
+              "speed.target": u, "speed.coastInCourse": False, "vehicle.width": track + DRIVER_WIDTH_OVER_TRACK,
+              "vehicle.wheelbase": v["vehicle.wheelbase"], "vehicle.cgToFrontEnd": v["vehicle.cgToFront"] + 0.9,
+              "vehicle.length": v["vehicle.wheelbase"] + 1.8, "steer.ratio": v["steer.ratio"],
+              "vehicle.mass": v["vehicle.mass"], "wheel.rollingRadius": v["wheel.rear.rollingRadius"],
+              "drive.frontShare": v["speed.frontDriveShare"]}
+    chassis = {**base, "vehicle.initialSpeed": u, "speed.mode": "external", "manoeuvre.kind": "external"}
+    stop = DRIVER_ENTRY_M / u + DRIVER_CIRCLE_S
+    system = System("constant_radius", f"ISO 4138 constant radius {radius:g} m at {u * 3.6:.1f} km/h",
+                    [Component("chassis", str(fmu.path), chassis), Component("driver", str(driver_fmu), driver)],
+                    wire_driver("driver"), stop, DRIVER_STEP)
+    names = ["steer.appliedSteeringWheelAngle", "body.yawRate", "body.speed", "body.ay", "body.roll", "body.sideslip"]
+    res = cosimulate(system, record=[f"chassis.{n}" for n in names] + ["driver.path.crossTrackError"])
+    if res.stopped_at is not None:
+        raise ToolkitError(f"the constant-radius run at {u * 3.6:.1f} km/h stopped at {res.stopped_at:.2f} s: "
+                           f"{res.reason}")
+    last = res.frame[res.frame["time"] > stop - RADIUS_AVERAGE_S]
+    means = [float(last[f"chassis.{n}"].mean()) for n in names]
+    return means, float(np.ptp(last[f"chassis.{names[0]}"])), float(last["driver.path.crossTrackError"].mean())
+
 def constant_radius(fmu, vehicle="passengerCar", radius=100.0, ays=(0.5, 1, 2, 3, 4, 5, 6, 7), params=None,
-                    fit_range=(0.0, 4.0)):
+                    fit_range=(0.0, 4.0), driver="fmu"):
     """ISO 4138 constant radius: for each lateral acceleration in `ays` (m/s^2), a run at the
-    held speed sqrt(a_y R) with the steering closed on the circle's curvature (a PI
-    curvature controller in the toolkit, through fmpy's FMU2Slave), steady after 10 s,
-    averaged over the last 1 s. On a constant radius the kinematic angle L/R does not change,
-    so the understeer gradient is the slope of the road-wheel angle over a_y (Allen eq 9)."""
+    speed sqrt(a_y R) on the circle, averaged over its last second. `driver`: "fmu", the
+    Driver FMU beside the Chassis FMU on its constant-radius course (path following, its PI
+    speed control through the wheel torques), co-simulated by the toolkit's runner; or
+    "toolkit", a PI curvature controller in the toolkit through fmpy's FMU2Slave with the
+    FMU's own speed hold, which keeps the radius exactly. The understeer gradient is the slope
+    of the road-wheel angle less the kinematic angle L/R of the radius driven, over a_y
+    (Allen eq 9): on a constant radius the kinematic angle barely changes."""
     from .simulate import vehicle_label, vehicle_values
     params = dict(params or {})
     for k in params:
@@ -572,30 +614,41 @@ def constant_radius(fmu, vehicle="passengerCar", radius=100.0, ays=(0.5, 1, 2, 3
             raise ToolkitError(f"{k}: set by the procedure itself")
     if not radius > 0:
         raise ToolkitError(f"radius {radius} m: must be > 0")
+    if driver not in ("fmu", "toolkit"):
+        raise ToolkitError(f"driver '{driver}': fmu (the Driver FMU) or toolkit (a curvature controller)")
+    driver_fmu = fmu.path.parent / "Driver.fmu"
+    if driver == "fmu" and not driver_fmu.is_file():
+        raise ToolkitError(f"{driver_fmu} not found: build it with tools/build-fmu, or use the toolkit's curvature "
+                           "controller (--driver toolkit)")
+    if any(ay <= 0 for ay in ays):
+        raise ToolkitError(f"lateral accelerations {ays} m/s2: each must be > 0")
     base = {**vehicle_values(fmu, vehicle, params), **{k: v for k, v in params.items() if k != "vehicle.file"}}
-    plant = _brake_plant(fmu, base)
+    plant = {**_brake_plant(fmu, base), **fmu.values(base, ["speed.frontDriveShare"])}
     ratio, wheelbase = plant["steer.ratio"], plant["vehicle.wheelbase"]
-    out = ConstantRadius(vehicle_label(fmu, vehicle, base), radius, ratio, fit_range=tuple(fit_range))
+    out = ConstantRadius(vehicle_label(fmu, vehicle, base), radius, ratio, fit_range=tuple(fit_range), driver=driver)
     for ay in sorted(ays):
-        if not ay > 0:
-            raise ToolkitError(f"lateral acceleration {ay} m/s2: must be > 0")
         u = math.sqrt(ay * radius)
-        sv = {**_steady_base(fmu, base, 0.0, u), "speed.mode": fmu.item("speed.mode", "hold")}
-        (delta, r, speed, ay_m, roll, beta), spread = _hold_radius(fmu, sv, radius, ratio, wheelbase, u)
+        if driver == "fmu":
+            (delta, r, speed, ay_m, roll, beta), spread, cte = _driver_point(fmu, driver_fmu, base, plant, radius, u)
+        else:
+            sv = {**_steady_base(fmu, base, 0.0, u), "speed.mode": fmu.item("speed.mode", "hold")}
+            (delta, r, speed, ay_m, roll, beta), spread = _hold_radius(fmu, sv, radius, ratio, wheelbase, u)
+            cte = 0.0
         reached = speed / r if r else math.inf
         if abs(reached / radius - 1) > 0.01 or spread > math.radians(0.5):
             out.not_steady = (f"a_y {ay:g} m/s2 at {u * 3.6:.1f} km/h: radius {reached:.1f} m, steering spread "
                               f"{math.degrees(spread):.2f} deg over the last second (the limit of the vehicle)")
             break
         out.points.append(ConstantRadiusPoint(ay_m, speed * 3.6, math.degrees(delta), reached, math.degrees(roll),
-                                              math.degrees(beta)))
+                                              math.degrees(beta), cte))
     fit = [p for p in out.points if fit_range[0] <= p.ay <= fit_range[1]]
     if len(fit) < 2:
         raise ToolkitError(f"fewer than two steady points in the fit range a_y {fit_range[0]:g}-{fit_range[1]:g} m/s2")
     x = np.array([p.ay for p in fit])
     slope = lambda y: float(np.polyfit(x, np.array(y), 1)[0])  # noqa: E731 - per m/s^2
     out.steering_gradient_deg_per_ms2 = slope([p.steering_wheel_angle_deg for p in fit])
-    out.understeer_gradient_deg_g = out.steering_gradient_deg_per_ms2 / ratio * G
+    out.understeer_gradient_deg_g = slope([p.steering_wheel_angle_deg / ratio - math.degrees(wheelbase / p.radius_m)
+                                           for p in fit]) * G
     out.roll_gradient_deg_g = slope([p.roll_deg for p in fit]) * G
     out.sideslip_gradient_deg_g = slope([p.sideslip_deg for p in fit]) * G
     return out

@@ -193,7 +193,7 @@ def test_procedure_command_prints_and_refuses_options_of_other_procedures(tmp_pa
 def test_iso_4138_constant_radius_gives_the_bicycle_models_gradients(fmu):
     base = linear_car(fmu, 20.0)
     base.pop("vehicle.initialSpeed")  # the procedure's speed steps
-    c = constant_radius(fmu, None, radius=100.0, ays=(1.0, 2.0, 3.0, 4.0), params=base)
+    c = constant_radius(fmu, None, radius=100.0, ays=(1.0, 2.0, 3.0, 4.0), params=base, driver="toolkit")
     assert [round(p.ay, 1) for p in c.points] == [1.0, 2.0, 3.0, 4.0] and c.not_steady is None
     assert all(p.radius_m == pytest.approx(100.0, rel=1e-3) for p in c.points)
     # On a constant radius delta = L / R + K a_y: the slope is the understeer gradient (Allen
@@ -207,8 +207,23 @@ def test_iso_4138_constant_radius_gives_the_bicycle_models_gradients(fmu):
     y = np.array([p.steering_wheel_angle_deg for p in c.points])
     assert np.polyfit(x, y, 1)[1] == pytest.approx(math.degrees(ratio * L / 100.0), rel=0.03)
     # Past the limit the controller cannot hold the circle, and the procedure says so.
-    c = constant_radius(fmu, "smallSuv", ays=(2.0, 4.0, 9.0))
+    c = constant_radius(fmu, "smallSuv", ays=(2.0, 4.0, 9.0), driver="toolkit")
     assert len(c.points) == 2 and c.not_steady.startswith("a_y 9 m/s2")
+
+
+def test_iso_4138_with_the_driver_fmu_gives_the_same_understeer_gradient(fmu):
+    # The Driver FMU follows the circle and holds the speed through the wheel torques: the
+    # same vehicle gives the understeer gradient of the FMU's Allen eqs 9-10 and of the
+    # toolkit's curvature controller.
+    base = linear_car(fmu, 20.0)
+    base.pop("vehicle.initialSpeed")
+    d = constant_radius(fmu, None, radius=100.0, ays=(1.0, 2.5, 4.0), params=base)
+    assert d.driver == "fmu" and len(d.points) == 3 and d.not_steady is None
+    assert all(abs(p.cross_track_error_m) < 0.5 and p.radius_m == pytest.approx(100.0, rel=0.01) for p in d.points)
+    k = fmu.values({**base, "vehicle.initialSpeed": 20.0}, ["vehicle.understeerGradient"])["vehicle.understeerGradient"]
+    assert d.understeer_gradient_deg_g == pytest.approx(math.degrees(k) * G, rel=0.05)
+    t = constant_radius(fmu, None, radius=100.0, ays=(1.0, 2.5, 4.0), params=base, driver="toolkit")
+    assert d.understeer_gradient_deg_g == pytest.approx(t.understeer_gradient_deg_g, rel=0.03)
 
 
 def test_the_new_programs_run_from_the_fmus_parameters_alone(fmu_path, variables):
