@@ -16,14 +16,19 @@ SURFACES = {"dry": "dryAsphalt", "wet": "wetGravel", "ice": "ice",
             "dryAsphalt": "dryAsphalt", "wetGravel": "wetGravel"}
 ROADS = ("flat", "sine", "iso8608", "bump")
 ISO_CLASSES = "ABCDEFGH"
+# NHTSA fishhook and FMVSS 126: amplitude 6.5 times the steering-wheel angle A for 0.3 g.
+AMPLITUDE_FACTOR = 6.5
+# NHTSA J-turn: 8 times A.
+NHTSA_J_TURN_FACTOR = 8.0
 RAMP_RATE = math.radians(13.5)  # NHTSA slowly increasing steer, steering-wheel deg/s
 
 
-def ramp(fmu, base, rate=RAMP_RATE, stop=12.0):
-    # The ramp's end angle is where it stands at `stop`: the steer rises over the whole run.
+def ramp(fmu, base, rate=RAMP_RATE, stop=12.0, direction=1.0):
+    # The ramp's end angle is where it stands at `stop`: the steer rises over the whole run
+    # (to the left, or to the right for direction -1).
     start = 1.0
     sv = {**base, "manoeuvre.kind": fmu.item("manoeuvre.kind", "ramp"), "manoeuvre.rate": rate,
-          "manoeuvre.amplitude": rate * (stop - start), "manoeuvre.startTime": start,
+          "manoeuvre.amplitude": direction * rate * (stop - start), "manoeuvre.startTime": start,
           "speed.mode": fmu.item("speed.mode", "hold")}
     return fmu.run(sv, stop, ["steer.appliedSteeringWheelAngle", "body.ay", "body.roll", "body.speed",
                               "body.yawRate", "body.sideslip"], 0.01)
