@@ -137,7 +137,7 @@ mod tests {
         );
         assert_eq!(
             names(SteeringKind::enum_type()),
-            "external step ramp jTurn fishhook sineWithDwell sineSweep"
+            "external step ramp jTurn fishhook sineWithDwell sineSweep nhtsaJTurn pulse randomSteer"
         );
         assert_eq!(names(SolverKind::enum_type()), "rk4 dormandPrince rk2");
         assert_eq!(names(RoadKind::enum_type()), "flat sine iso8608 bump");
