@@ -1,5 +1,7 @@
-//! Compiles tests/c/logger.c for the FFI tests (see `test_logger`). The exported C functions
-//! and their header come from `fmi2::export!` (crates/fmi2).
+//! Embeds the GUID of the committed `modelDescription/modelDescription.xml` as
+//! `CHASSIS_GUID` (see `Chassis`'s `Model::GUID`), and compiles tests/c/logger.c for the FFI
+//! tests (see `test_logger`). The exported C functions and their header come from
+//! `fmi2::export!` (crates/fmi2).
 
 use std::path::PathBuf;
 
@@ -7,9 +9,28 @@ fn main() {
     let root = PathBuf::from(
         std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"),
     );
-    for f in ["build.rs", "tests/c/logger.c"] {
+    for f in [
+        "build.rs",
+        "tests/c/logger.c",
+        "modelDescription/modelDescription.xml",
+    ] {
         println!("cargo:rerun-if-changed={f}");
     }
+    // The XML is generated from the table compiled here, so it cannot be generated in this
+    // script: the committed copy stands for it. When the table changes, tools/build-fmu
+    // writes the new XML and builds again; tests/model_description.rs catches a stale copy.
+    let xml = std::fs::read_to_string(root.join("modelDescription/modelDescription.xml"));
+    let guid = match xml
+        .as_deref()
+        .map(fmi2::description::guid_of_model_description)
+    {
+        Ok(Some(guid)) => guid,
+        _ => {
+            println!("cargo::warning=no GUID in modelDescription/modelDescription.xml: fmi2Instantiate hashes the generated XML each time (run tools/build-fmu)");
+            String::new()
+        }
+    };
+    println!("cargo::rustc-env=CHASSIS_GUID={guid}");
     test_logger(&root);
 }
 

@@ -19,6 +19,14 @@ pub use model::Chassis;
 
 fmi2::export!(Chassis);
 
+/// The GUID of the committed `modelDescription/modelDescription.xml`, hashed at build time
+/// (build.rs); `None` when the file was missing there.
+pub const EMBEDDED_GUID: Option<&str> = if env!("CHASSIS_GUID").is_empty() {
+    None
+} else {
+    Some(env!("CHASSIS_GUID"))
+};
+
 pub const DESCRIPTION: &str =
     "Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units";
 

@@ -35,6 +35,9 @@ impl Model for Chassis {
     const DESCRIPTION: &'static str = crate::DESCRIPTION;
     const VERSION: &'static str = env!("CARGO_PKG_VERSION");
     const AUTHOR: &'static str = "Chassis.fmu developers";
+    // Hashed by build.rs from the committed modelDescription.xml, so fmi2Instantiate does not
+    // generate and hash the XML each time; tests/model_description.rs fails when it is stale.
+    const GUID: Option<&'static str> = crate::EMBEDDED_GUID;
 
     fn variables() -> Vec<Variable<Self>> {
         variables::variables()

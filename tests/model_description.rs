@@ -24,6 +24,17 @@ fn committed_variable_reference_is_not_stale() {
     );
 }
 
+/// fmi2Instantiate checks the GUID build.rs hashed from the committed XML: it must be the
+/// one the table gives, or the FMU would refuse the GUID of its own packaged XML.
+#[test]
+fn embedded_guid_is_the_tables() {
+    assert_eq!(
+        <chassis::Chassis as fmi2::model::Model>::GUID,
+        Some(fmi2::description::table_guid::<chassis::Chassis>().as_str()),
+        "the GUID embedded from modelDescription/modelDescription.xml is stale: run tools/build-fmu and commit it"
+    );
+}
+
 #[test]
 fn variable_table_is_well_formed() {
     let problems = fmi2::description::check_table::<chassis::Chassis>();

@@ -173,6 +173,7 @@ pub struct Fmu {
     binaries: Vec<(Platform, Vec<u8>)>,
     resources: Option<PathBuf>,
     documentation: String,
+    stale_guid: Option<Error>,
 }
 
 impl Fmu {
@@ -186,6 +187,7 @@ impl Fmu {
             binaries: Vec::new(),
             resources: None,
             documentation: reference_page::<M>(),
+            stale_guid: stale_guid::<M>(),
         }
     }
 
@@ -222,7 +224,13 @@ impl Fmu {
 
     /// Writes the archive to `out` (its folder is created). It is written beside `out` first
     /// and renamed into place, so `out` is either the whole new FMU or left as it was.
+    ///
+    /// Refused when the model embeds a GUID other than its table's ([`stale_guid`]): the
+    /// library would reject the GUID of the `modelDescription.xml` packaged beside it.
     pub fn write(&self, out: &Path) -> Result<Written, Error> {
+        if let Some(e) = &self.stale_guid {
+            return Err(e.clone());
+        }
         if self.binaries.is_empty() {
             return err("no shared library given: an FMU needs at least one binary");
         }
@@ -297,6 +305,23 @@ impl Fmu {
             resource_files: resources.len(),
         })
     }
+}
+
+/// The error when `M` embeds a GUID ([`Model::GUID`], from a build-time copy of its
+/// `modelDescription.xml`) other than the one its variable table gives
+/// ([`fmi2::description::table_guid`]): that library, built from a stale copy, would refuse
+/// the importer's GUID. Regenerate the XML, then rebuild the library.
+pub fn stale_guid<M: Model>() -> Option<Error> {
+    let table = fmi2::description::table_guid::<M>();
+    M::GUID
+        .filter(|embedded| *embedded != table)
+        .map(|embedded| {
+            Error(format!(
+                "{} embeds GUID {embedded}, from a modelDescription.xml older than its variable \
+             table (GUID {table}): regenerate the XML and rebuild the library",
+                M::MODEL_IDENTIFIER
+            ))
+        })
 }
 
 /// `documentation/index.html` of model `M`: its name, description and the variable

@@ -18,15 +18,38 @@ pub fn start_context() -> InstantiateContext {
     }
 }
 
-/// The GUID: FNV-1a 128 of the XML generated with an empty guid, as `{8-4-4-4-12}`.
-/// fmi2Instantiate compares the importer's GUID against this.
+/// The GUID of the variable table: FNV-1a 128 of the XML generated with an empty guid, as
+/// `{8-4-4-4-12}`. It is the one [`model_description`] writes.
+pub fn table_guid<M: Model>() -> String {
+    guid_hash(&xml::<M>(""))
+}
+
+/// The GUID fmi2Instantiate compares the importer's against: [`Model::GUID`] when the model
+/// embedded one at build time, else [`table_guid`]. The two agree unless the embedded one
+/// was hashed from a stale `modelDescription.xml`.
 pub fn guid<M: Model>() -> String {
-    guid_string(fnv1a_128(xml::<M>("").as_bytes()))
+    M::GUID.map_or_else(table_guid::<M>, str::to_owned)
+}
+
+/// The GUID of a `modelDescription.xml` that [`model_description`] wrote: its `guid`
+/// attribute emptied, then hashed as [`table_guid`] does, so a build script can embed the
+/// GUID of the committed XML ([`Model::GUID`]) without the variable table. `None` when the
+/// text has no `guid` attribute on `fmiModelDescription`.
+pub fn guid_of_model_description(xml: &str) -> Option<String> {
+    const ATTRIBUTE: &str = " guid=\"";
+    let root = xml.find("<fmiModelDescription ")?;
+    let value = root + xml[root..].find(ATTRIBUTE)? + ATTRIBUTE.len();
+    let end = value + xml[value..].find('"')?;
+    Some(guid_hash(&format!("{}{}", &xml[..value], &xml[end..])))
+}
+
+fn guid_hash(xml_without_guid: &str) -> String {
+    guid_string(fnv1a_128(xml_without_guid.as_bytes()))
 }
 
 /// The complete `modelDescription.xml`.
 pub fn model_description<M: Model>() -> String {
-    xml::<M>(&guid::<M>())
+    xml::<M>(&table_guid::<M>())
 }
 
 /// XML-escapes text and attribute values.
@@ -658,7 +681,7 @@ pub fn reference_markdown<M: Model>() -> String {
         out,
         "Generated from the variable table of `{}` (FMI 2.0 Co-Simulation, GUID `{}`).\n",
         md(M::MODEL_IDENTIFIER),
-        guid::<M>()
+        table_guid::<M>()
     );
     out.push_str(
         "| Name | Causality | Variability | Type | Unit | Min | Max | Start | Description |\n",

@@ -108,6 +108,15 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     const DESCRIPTION: &'static str;
     const VERSION: &'static str;
     const AUTHOR: &'static str;
+    /// The GUID of this build's `modelDescription.xml`, if it was embedded at build time
+    /// (e.g. hashed from the committed XML with [`guid_of_model_description`] in build.rs);
+    /// `fmi2Instantiate` then compares against it instead of generating and hashing the
+    /// whole XML on every call. `None`: [`table_guid`] is computed each time. A test of the
+    /// model should assert it equals [`table_guid`], which is what the XML says.
+    ///
+    /// [`guid_of_model_description`]: crate::description::guid_of_model_description
+    /// [`table_guid`]: crate::description::table_guid
+    const GUID: Option<&'static str> = None;
 
     /// The variable table (value references unique; exactly one `Independent` variable "time").
     /// Built by value: each instance keeps its own copy, freed with it, so nothing built at

@@ -4,6 +4,7 @@ mod toy;
 
 use fmi2::api;
 use fmi2::description::{escape, initial_unknowns, is_structured_name, outputs, real_text};
+use fmi2::description::{guid_of_model_description, table_guid};
 use fmi2::log::MemorySink;
 use fmi2::model::{DefaultExperiment, InstantiateContext, Log, Model, StepError};
 use fmi2::types::fmi2Type;
@@ -63,6 +64,24 @@ sys.exit(1 if problems else 0)\n";
         String::from_utf8_lossy(&out.stderr)
     );
     assert_eq!(stdout.lines().next(), Some(guid::<Toy>().as_str()));
+}
+
+/// What a build script hashes from the committed XML is the GUID the table gives; any other
+/// change to the XML changes it.
+#[test]
+fn guid_of_a_written_model_description_is_the_tables() {
+    let xml = model_description::<Toy>();
+    assert_eq!(guid_of_model_description(&xml), Some(table_guid::<Toy>()));
+    assert_eq!(table_guid::<Toy>(), guid::<Toy>()); // the toy embeds none
+    let edited = xml.replacen("causality=", "causality =", 1);
+    let other = guid_of_model_description(&edited).unwrap();
+    assert_ne!(other, table_guid::<Toy>());
+    assert_eq!(other.len(), 38);
+    assert_eq!(
+        guid_of_model_description("<fmiModelDescription fmiVersion=\"2.0\">"),
+        None
+    );
+    assert_eq!(guid_of_model_description("not xml"), None);
 }
 
 #[test]

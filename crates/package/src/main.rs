@@ -24,25 +24,30 @@ fn project_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn run() -> Result<(), Error> {
+/// Exit code when the library embeds the GUID of an older modelDescription.xml: build it
+/// again (tools/build-fmu does) and package again.
+const STALE_GUID: u8 = 3;
+
+fn run() -> Result<(), (Error, u8)> {
+    let fail = |e: Error| (e, 2);
     let root = project_root();
-    let mut args = Args::parse(std::env::args().skip(1), &[NO_WRITE_SOURCES])?;
+    let mut args = Args::parse(std::env::args().skip(1), &[NO_WRITE_SOURCES]).map_err(fail)?;
     if args.binaries.is_empty() {
         let target = std::env::var_os("CARGO_TARGET_DIR")
             .map(PathBuf::from)
             .unwrap_or_else(|| root.join("target"));
         let lib = target.join("release").join("libchassis.so");
         if !lib.exists() {
-            return Err(Error(format!(
+            return Err(fail(Error(format!(
                 "no shared library at {} (build it first: cargo build --release -p chassis, or pass --lib PATH)",
                 lib.display()
-            )));
+            ))));
         }
-        args.binaries.push((Platform::host()?, lib));
+        args.binaries.push((Platform::host().map_err(fail)?, lib));
     }
     args.resources.get_or_insert_with(|| root.join("resources"));
     if !args.has(NO_WRITE_SOURCES) {
-        let io = |e: std::io::Error| Error(e.to_string());
+        let io = |e: std::io::Error| fail(Error(e.to_string()));
         let md_dir = root.join("modelDescription");
         fs::create_dir_all(&md_dir).map_err(io)?;
         fs::write(
@@ -57,19 +62,27 @@ fn run() -> Result<(), Error> {
         )
         .map_err(io)?;
     }
+    if let Some(e) = fmi2_package::stale_guid::<Chassis>() {
+        let why = if args.has(NO_WRITE_SOURCES) {
+            "the committed modelDescription.xml is stale: run tools/build-fmu without --no-write-sources"
+        } else {
+            "modelDescription.xml was regenerated: build the library again, then package"
+        };
+        return Err((Error(format!("{e} ({why})")), STALE_GUID));
+    }
     let out = root
         .join("fmu")
         .join(format!("{}.fmu", Chassis::MODEL_IDENTIFIER));
-    args.package::<Chassis>(Some(&out))?;
+    args.package::<Chassis>(Some(&out)).map_err(fail)?;
     Ok(())
 }
 
 fn main() -> ExitCode {
     match run() {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
+        Err((e, code)) => {
             eprintln!("package-fmu: error: {e}");
-            ExitCode::from(2)
+            ExitCode::from(code)
         }
     }
 }

@@ -11,6 +11,7 @@
 //!                                                              5 s runs/s: reset vs instantiate
 //!   native-bench steps      --fmu PATH --steps N               N steps of 1 ms (for profilers)
 //!   native-bench floor      --fmu PATH [--steps N]             DoStep+GetReal(1) on a trivial FMU
+//!   native-bench instantiate --fmu PATH [--steps N]            N x fmi2Instantiate + fmi2FreeInstance
 //!   (any command: --extract-dir DIR unpacks the FMU there and keeps it, for profilers)
 //!   native-bench scenario                                      the fishhook set-up, for the Python benches
 
@@ -469,7 +470,7 @@ fn parse_args() -> Result<Args, String> {
     let mut it = std::env::args().skip(1);
     let cmd = it
         .next()
-        .ok_or("usage: native-bench run|throughput|steps|floor --fmu PATH ...")?;
+        .ok_or("usage: native-bench run|throughput|steps|floor|instantiate --fmu PATH ...")?;
     let mut a = Args {
         cmd,
         fmu: PathBuf::from("fmu/Chassis.fmu"),
@@ -728,6 +729,26 @@ fn cmd_scenario() -> Result<(), String> {
     Ok(())
 }
 
+/// The cost of an instance's life without a run: fmi2Instantiate + fmi2FreeInstance, `steps`
+/// times (after one warm-up pair), as the mean per pair.
+fn cmd_instantiate(a: &Args) -> Result<(), String> {
+    let fmu = Fmu::load(&a.fmu, a.extract_dir.as_deref())?;
+    let cb = callbacks();
+    // SAFETY: each instance is freed once, right after it is created.
+    unsafe { (fmu.api.free_instance)(fmu.instantiate(&cb)?) };
+    let t0 = Instant::now();
+    for _ in 0..a.steps {
+        let c = fmu.instantiate(&cb)?;
+        // SAFETY: as above.
+        unsafe { (fmu.api.free_instance)(c) };
+    }
+    let dt = t0.elapsed().as_secs_f64();
+    println!("[instantiate]");
+    println!("pairs={}", a.steps);
+    println!("us_per_pair={:.2}", dt * 1e6 / a.steps as f64);
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let result = parse_args().and_then(|a| match a.cmd.as_str() {
         "scenario" => cmd_scenario(),
@@ -735,8 +756,9 @@ fn main() -> ExitCode {
         "throughput" => cmd_throughput(&a),
         "steps" => cmd_steps(&a),
         "floor" => cmd_floor(&a),
+        "instantiate" => cmd_instantiate(&a),
         other => Err(format!(
-            "unknown command {other} (run, throughput, steps, floor)"
+            "unknown command {other} (run, throughput, steps, floor, instantiate)"
         )),
     });
     match result {
