@@ -19,11 +19,14 @@ fn main() {
     // The XML is generated from the table compiled here, so it cannot be generated in this
     // script: the committed copy stands for it. When the table changes, tools/build-fmu
     // writes the new XML and builds again; tests/model_description.rs catches a stale copy.
+    // It describes the default build: the panic-test feature adds a variable, so that build
+    // embeds no GUID and hashes its own XML at run time.
     let xml = std::fs::read_to_string(root.join("modelDescription/modelDescription.xml"));
     let guid = match xml
         .as_deref()
         .map(fmi2::description::guid_of_model_description)
     {
+        _ if std::env::var_os("CARGO_FEATURE_PANIC_TEST").is_some() => String::new(),
         Ok(Some(guid)) => guid,
         _ => {
             println!("cargo::warning=no GUID in modelDescription/modelDescription.xml: fmi2Instantiate hashes the generated XML each time (run tools/build-fmu)");

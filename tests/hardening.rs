@@ -394,12 +394,22 @@ fn states_held_at_free_instance_are_freed_with_it() {
     for _ in 0..500 {
         cycle();
     }
-    let before = rss();
-    for _ in 0..5000 {
-        cycle();
+    // RSS is the process's: the other tests of this file, running on their own threads (and
+    // malloc arenas), grow it too while they run. A leak grows it in every round of 5000
+    // cycles (1 MiB is 210 bytes a cycle); their growth ends with them, so one round
+    // without it is enough.
+    let mut growth = Vec::new();
+    for _ in 0..8 {
+        let before = rss();
+        for _ in 0..5000 {
+            cycle();
+        }
+        growth.push(rss().saturating_sub(before));
+        if growth.last() < Some(&(1 << 20)) {
+            return;
+        }
     }
-    let grown = rss().saturating_sub(before);
-    assert!(grown < 1 << 20, "RSS grew {grown} bytes over 5000 cycles");
+    panic!("RSS grew in every round of 5000 cycles, by {growth:?} bytes");
 }
 
 /// A state of another instance, another model's snapshot memory (a snapshot made under
