@@ -368,10 +368,16 @@ impl Default for Mf61 {
     /// The passenger-car tyre ([`PASSENGER_CAR_TIR`]); its reading is tested, so it cannot
     /// fail here.
     fn default() -> Self {
-        match crate::tir::parse_tir("passengerCar_mf52.tir", PASSENGER_CAR_TIR) {
-            Ok(f) => f.tyre,
-            Err(e) => panic!("shipped tyre file: {e}"),
-        }
+        // Parsed once per process: every default vehicle (so every fmi2Instantiate) needs it,
+        // and parsing it was most of an instantiation. Plain `Copy` data, so nothing on the
+        // heap outlives an unloaded library.
+        static SHIPPED: std::sync::LazyLock<Mf61> = std::sync::LazyLock::new(|| {
+            match crate::tir::parse_tir("passengerCar_mf52.tir", PASSENGER_CAR_TIR) {
+                Ok(f) => f.tyre,
+                Err(e) => panic!("shipped tyre file: {e}"),
+            }
+        });
+        *SHIPPED
     }
 }
 
