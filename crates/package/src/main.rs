@@ -7,8 +7,9 @@
 //!    `resources/` (vehicle data files) and `documentation/index.html`.
 //!
 //! Usage: `package-fmu [--lib PATH] [--binary TRIPLE=PATH]... [--resources DIR] [--out PATH]
-//! [--no-write-sources]` (defaults: the release `libchassis.so` of this workspace, the
-//! project's `resources/`, `fmu/Chassis.fmu`).
+//! [--no-write-sources | --generate-only]` (defaults: the release `libchassis.so` of this
+//! workspace, the project's `resources/`, `fmu/Chassis.fmu`). `--generate-only` writes the
+//! generated sources of step 1 and packages nothing (tools/generate).
 
 use chassis::Chassis;
 use fmi2::model::Model;
@@ -18,6 +19,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 const NO_WRITE_SOURCES: &str = "--no-write-sources";
+/// Writes the generated sources and stops (tools/generate).
+const GENERATE_ONLY: &str = "--generate-only";
 
 fn project_root() -> PathBuf {
     // crates/package -> project root
@@ -31,21 +34,13 @@ const STALE_GUID: u8 = 3;
 fn run() -> Result<(), (Error, u8)> {
     let fail = |e: Error| (e, 2);
     let root = project_root();
-    let mut args = Args::parse(std::env::args().skip(1), &[NO_WRITE_SOURCES]).map_err(fail)?;
-    if args.binaries.is_empty() {
-        let target = std::env::var_os("CARGO_TARGET_DIR")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| root.join("target"));
-        let lib = target.join("release").join("libchassis.so");
-        if !lib.exists() {
-            return Err(fail(Error(format!(
-                "no shared library at {} (build it first: cargo build --release -p chassis, or pass --lib PATH)",
-                lib.display()
-            ))));
-        }
-        args.binaries.push((Platform::host().map_err(fail)?, lib));
+    let mut args =
+        Args::parse(std::env::args().skip(1), &[NO_WRITE_SOURCES, GENERATE_ONLY]).map_err(fail)?;
+    if args.has(NO_WRITE_SOURCES) && args.has(GENERATE_ONLY) {
+        return Err(fail(Error(format!(
+            "{GENERATE_ONLY} and {NO_WRITE_SOURCES} exclude each other"
+        ))));
     }
-    args.resources.get_or_insert_with(|| root.join("resources"));
     if !args.has(NO_WRITE_SOURCES) {
         let io = |e: std::io::Error| fail(Error(e.to_string()));
         let md_dir = root.join("modelDescription");
@@ -62,6 +57,23 @@ fn run() -> Result<(), (Error, u8)> {
         )
         .map_err(io)?;
     }
+    if args.has(GENERATE_ONLY) {
+        return Ok(());
+    }
+    if args.binaries.is_empty() {
+        let target = std::env::var_os("CARGO_TARGET_DIR")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| root.join("target"));
+        let lib = target.join("release").join("libchassis.so");
+        if !lib.exists() {
+            return Err(fail(Error(format!(
+                "no shared library at {} (build it first: cargo build --release -p chassis, or pass --lib PATH)",
+                lib.display()
+            ))));
+        }
+        args.binaries.push((Platform::host().map_err(fail)?, lib));
+    }
+    args.resources.get_or_insert_with(|| root.join("resources"));
     if let Some(e) = fmi2_package::stale_guid::<Chassis>() {
         let why = if args.has(NO_WRITE_SOURCES) {
             "the committed modelDescription.xml is stale: run tools/build-fmu without --no-write-sources"
