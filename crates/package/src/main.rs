@@ -9,8 +9,9 @@
 //!    `resources/` (vehicle data files) and `documentation/index.html`.
 //!
 //! Usage: `package-fmu [--lib PATH] [--binary TRIPLE=PATH]... [--resources DIR] [--out PATH]
-//! [--no-write-sources]` (defaults: the release `libchassis.so` of this workspace, the
-//! project's `resources/`, `fmu/Chassis.fmu`).
+//! [--no-write-sources | --generate-only]` (defaults: the release `libchassis.so` of this
+//! workspace, the project's `resources/`, `fmu/Chassis.fmu`). `--generate-only` writes the
+//! generated sources of step 1 and packages nothing (tools/generate).
 
 use chassis::Chassis;
 use fmi2::model::Model;
@@ -20,31 +21,30 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 const NO_WRITE_SOURCES: &str = "--no-write-sources";
+/// Writes the generated sources and stops (tools/generate).
+const GENERATE_ONLY: &str = "--generate-only";
 
 fn project_root() -> PathBuf {
     // crates/package -> project root
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn run() -> Result<(), Error> {
+/// Exit code when the library embeds the GUID of an older modelDescription.xml: build it
+/// again (tools/build-fmu does) and package again.
+const STALE_GUID: u8 = 3;
+
+fn run() -> Result<(), (Error, u8)> {
+    let fail = |e: Error| (e, 2);
     let root = project_root();
-    let mut args = Args::parse(std::env::args().skip(1), &[NO_WRITE_SOURCES])?;
-    if args.binaries.is_empty() {
-        let target = std::env::var_os("CARGO_TARGET_DIR")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| root.join("target"));
-        let lib = target.join("release").join("libchassis.so");
-        if !lib.exists() {
-            return Err(Error(format!(
-                "no shared library at {} (build it first: cargo build --release -p chassis, or pass --lib PATH)",
-                lib.display()
-            )));
-        }
-        args.binaries.push((Platform::host()?, lib));
+    let mut args =
+        Args::parse(std::env::args().skip(1), &[NO_WRITE_SOURCES, GENERATE_ONLY]).map_err(fail)?;
+    if args.has(NO_WRITE_SOURCES) && args.has(GENERATE_ONLY) {
+        return Err(fail(Error(format!(
+            "{GENERATE_ONLY} and {NO_WRITE_SOURCES} exclude each other"
+        ))));
     }
-    args.resources.get_or_insert_with(|| root.join("resources"));
     if !args.has(NO_WRITE_SOURCES) {
-        let io = |e: std::io::Error| Error(e.to_string());
+        let io = |e: std::io::Error| fail(Error(e.to_string()));
         let md_dir = root.join("modelDescription");
         fs::create_dir_all(&md_dir).map_err(io)?;
         fs::write(
@@ -61,19 +61,44 @@ fn run() -> Result<(), Error> {
         // Before `resources/` is zipped, so the FMU carries them.
         fmu_package::write_vehicle_files(&root.join("resources").join("vehicles")).map_err(Error)?;
     }
+    if args.has(GENERATE_ONLY) {
+        return Ok(());
+    }
+    if args.binaries.is_empty() {
+        let target = std::env::var_os("CARGO_TARGET_DIR")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| root.join("target"));
+        let lib = target.join("release").join("libchassis.so");
+        if !lib.exists() {
+            return Err(fail(Error(format!(
+                "no shared library at {} (build it first: cargo build --release -p chassis, or pass --lib PATH)",
+                lib.display()
+            ))));
+        }
+        args.binaries.push((Platform::host().map_err(fail)?, lib));
+    }
+    args.resources.get_or_insert_with(|| root.join("resources"));
+    if let Some(e) = fmi2_package::stale_guid::<Chassis>() {
+        let why = if args.has(NO_WRITE_SOURCES) {
+            "the committed modelDescription.xml is stale: run tools/build-fmu without --no-write-sources"
+        } else {
+            "modelDescription.xml was regenerated: build the library again, then package"
+        };
+        return Err((Error(format!("{e} ({why})")), STALE_GUID));
+    }
     let out = root
         .join("fmu")
         .join(format!("{}.fmu", Chassis::MODEL_IDENTIFIER));
-    args.package::<Chassis>(Some(&out))?;
+    args.package::<Chassis>(Some(&out)).map_err(fail)?;
     Ok(())
 }
 
 fn main() -> ExitCode {
     match run() {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
+        Err((e, code)) => {
             eprintln!("package-fmu: error: {e}");
-            ExitCode::from(2)
+            ExitCode::from(code)
         }
     }
 }
