@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{a062c65c-12d5-99e6-793c-99967b8b11d1}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{0d9439d2-de97-be12-4f9f-5661a631accd}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Chassis" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -188,1932 +188,1929 @@
   <DefaultExperiment startTime="0" stopTime="5" tolerance="1e-6" stepSize="0.01"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- 2 -->
     <ScalarVariable name="vehicle.mass" valueReference="1" description="Total mass including unsprung masses" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1" max="1000000" start="1500"/>
     </ScalarVariable>
-    <!-- 3 -->
+    <!-- 2 -->
     <ScalarVariable name="vehicle.cgToFront" valueReference="2" description="Distance of the total CG behind the front axle (a)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="20" start="1.2"/>
     </ScalarVariable>
-    <!-- 4 -->
+    <!-- 3 -->
     <ScalarVariable name="vehicle.wheelbase" valueReference="3" description="Wheelbase L" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.5" max="20" start="2.7"/>
     </ScalarVariable>
-    <!-- 5 -->
+    <!-- 4 -->
     <ScalarVariable name="vehicle.cgHeight" valueReference="4" description="Height of the total CG above ground at static ride height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="5" start="0.55"/>
     </ScalarVariable>
-    <!-- 6 -->
+    <!-- 5 -->
     <ScalarVariable name="vehicle.gravity" valueReference="5" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.1" max="30" start="9.81"/>
     </ScalarVariable>
-    <!-- 7 -->
+    <!-- 6 -->
     <ScalarVariable name="vehicle.initialSpeed" valueReference="6" description="Forward speed at initialisation" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 8 -->
+    <!-- 7 -->
     <ScalarVariable name="vehicle.rollLimit" valueReference="7" description="Largest |roll| the model is valid for; beyond it the step is discarded" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.01" max="1.5" start="1"/>
     </ScalarVariable>
-    <!-- 9 -->
+    <!-- 8 -->
     <ScalarVariable name="vehicle.pitchLimit" valueReference="8" description="Largest |pitch| the model is valid for; beyond it the step is discarded" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.01" max="1.5" start="0.5"/>
     </ScalarVariable>
-    <!-- 10 -->
+    <!-- 9 -->
     <ScalarVariable name="vehicle.bodyAccelerationLimit" valueReference="9" description="Largest mean sprung-CG acceleration over a solver step; beyond it the step is discarded" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="1" max="10000" start="98.0665"/>
     </ScalarVariable>
-    <!-- 11 -->
+    <!-- 10 -->
     <ScalarVariable name="vehicle.wheelAccelerationLimit" valueReference="10" description="Largest mean wheel-centre vertical acceleration over a solver step; beyond it the step is discarded" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="1" max="100000" start="980.665"/>
     </ScalarVariable>
-    <!-- 12 -->
+    <!-- 11 -->
     <ScalarVariable name="body.Ixx" valueReference="100" description="Sprung-body roll inertia about its CG" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1" max="10000000" start="500"/>
     </ScalarVariable>
-    <!-- 13 -->
+    <!-- 12 -->
     <ScalarVariable name="body.Iyy" valueReference="101" description="Sprung-body pitch inertia about its CG" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1" max="10000000" start="2000"/>
     </ScalarVariable>
-    <!-- 14 -->
+    <!-- 13 -->
     <ScalarVariable name="body.Izz" valueReference="102" description="Sprung-body yaw inertia about its CG" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1" max="10000000" start="2200"/>
     </ScalarVariable>
-    <!-- 15 -->
+    <!-- 14 -->
     <ScalarVariable name="body.Ixz" valueReference="103" description="Sprung-body product of inertia Ixz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 16 -->
+    <!-- 15 -->
     <ScalarVariable name="steer.ratio" valueReference="200" description="Steering ratio, steering-wheel angle / road-wheel angle" causality="parameter" variability="fixed" initial="exact">
       <Real min="1" max="100" start="16"/>
     </ScalarVariable>
-    <!-- 17 -->
+    <!-- 16 -->
     <ScalarVariable name="steer.ackermann" valueReference="201" description="Ackermann factor, 0 parallel, 1 full Ackermann" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
-    <!-- 18 -->
+    <!-- 17 -->
     <ScalarVariable name="steer.mechanicalTrail" valueReference="202" description="Mechanical (caster) trail" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.5" max="0.5" start="0.02"/>
     </ScalarVariable>
-    <!-- 19 -->
+    <!-- 18 -->
     <ScalarVariable name="steer.armLength" valueReference="203" description="Steering-arm length, rack force to kingpin moment" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.01" max="1" start="0.15"/>
     </ScalarVariable>
-    <!-- 20 -->
+    <!-- 19 -->
     <ScalarVariable name="aero.airDensity" valueReference="300" description="Air density" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0" max="5" start="1.2"/>
     </ScalarVariable>
-    <!-- 21 -->
+    <!-- 20 -->
     <ScalarVariable name="aero.Cd" valueReference="301" description="Drag coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="5" start="0.3"/>
     </ScalarVariable>
-    <!-- 22 -->
+    <!-- 21 -->
     <ScalarVariable name="aero.frontalArea" valueReference="302" description="Frontal area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="50" start="2.2"/>
     </ScalarVariable>
-    <!-- 23 -->
+    <!-- 22 -->
     <ScalarVariable name="aero.ClFront" valueReference="303" description="Lift coefficient at the front axle (negative = downforce)" causality="parameter" variability="fixed" initial="exact">
       <Real min="-10" max="10" start="0.03"/>
     </ScalarVariable>
-    <!-- 24 -->
+    <!-- 23 -->
     <ScalarVariable name="aero.ClRear" valueReference="304" description="Lift coefficient at the rear axle" causality="parameter" variability="fixed" initial="exact">
       <Real min="-10" max="10" start="0.05"/>
     </ScalarVariable>
-    <!-- 25 -->
+    <!-- 24 -->
     <ScalarVariable name="aero.Cy" valueReference="305" description="Side-force coefficient on the frontal area" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10" start="1"/>
     </ScalarVariable>
-    <!-- 26 -->
+    <!-- 25 -->
     <ScalarVariable name="aero.cpHeight" valueReference="306" description="Height of the centre of pressure above ground" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-5" max="10" start="0.5"/>
     </ScalarVariable>
-    <!-- 27 -->
+    <!-- 26 -->
     <ScalarVariable name="aero.cpForward" valueReference="307" description="Centre of pressure ahead of the total CG" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-20" max="20" start="0.2"/>
     </ScalarVariable>
-    <!-- 28 -->
+    <!-- 27 -->
     <ScalarVariable name="solver.kind" valueReference="400" description="Integrator" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverKind" start="3"/>
     </ScalarVariable>
-    <!-- 29 -->
+    <!-- 28 -->
     <ScalarVariable name="solver.step" valueReference="401" description="Internal step of the fixed-step integrators (rk2, rk4) and grid of the built-in manoeuvres" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-6" max="0.01" start="0.001"/>
     </ScalarVariable>
-    <!-- 30 -->
+    <!-- 29 -->
     <ScalarVariable name="solver.rtol" valueReference="402" description="Relative tolerance of Dormand-Prince" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.1" start="1e-6"/>
     </ScalarVariable>
-    <!-- 31 -->
+    <!-- 30 -->
     <ScalarVariable name="solver.atol" valueReference="403" description="Absolute tolerance of Dormand-Prince" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-15" max="0.1" start="1e-8"/>
     </ScalarVariable>
-    <!-- 32 -->
+    <!-- 31 -->
     <ScalarVariable name="solver.maxStep" valueReference="404" description="Largest Dormand-Prince step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-6" max="0.1" start="0.005"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 32 -->
     <ScalarVariable name="brake.holdTimeConstant" valueReference="410" description="Time constant with which a brake that can hold the wheel stops it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="1" start="0.005"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 33 -->
     <ScalarVariable name="manoeuvre.kind" valueReference="500" description="Built-in steering-wheel program (added to the steering input)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SteeringProgram" start="1"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 34 -->
     <ScalarVariable name="manoeuvre.startTime" valueReference="501" description="Time the program starts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="100000" start="1"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 35 -->
     <ScalarVariable name="manoeuvre.amplitude" valueReference="502" description="Steering-wheel amplitude, sign = first direction (positive left)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-20" max="20" start="1.7453292519943295"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 36 -->
     <ScalarVariable name="manoeuvre.rate" valueReference="503" description="Steering-wheel rate of step, ramp and fishhook (NHTSA 720 deg/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.001" max="100" start="12.566370614359172"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 37 -->
     <ScalarVariable name="manoeuvre.tau" valueReference="504" description="J-turn time constant (truck eq 2.18)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="100" start="0.154"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 38 -->
     <ScalarVariable name="manoeuvre.dwellTime" valueReference="505" description="Dwell: fishhook at the first peak, sine-with-dwell at the second (FMVSS 126: 0.5 s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="100" start="0.25"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 39 -->
     <ScalarVariable name="manoeuvre.rollRateThreshold" valueReference="506" description="Fishhook: end the dwell once |roll rate| falls below this (0 = fixed dwell)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 40 -->
     <ScalarVariable name="manoeuvre.holdTime" valueReference="507" description="Fishhook hold at the second peak" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="100" start="3"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 41 -->
     <ScalarVariable name="manoeuvre.frequency" valueReference="508" description="Sine-with-dwell frequency (FMVSS 126: 0.7 Hz)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0.001" max="100" start="0.7"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 42 -->
     <ScalarVariable name="manoeuvre.sweepStartFrequency" valueReference="509" description="Sine sweep start frequency" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0.001" max="100" start="0.1"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 43 -->
     <ScalarVariable name="manoeuvre.sweepEndFrequency" valueReference="510" description="Sine sweep end frequency" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0.001" max="100" start="3"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 44 -->
     <ScalarVariable name="manoeuvre.sweepDuration" valueReference="511" description="Sine sweep duration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="100000" start="20"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 45 -->
     <ScalarVariable name="manoeuvre.endTime" valueReference="512" description="Time the program and what is watched after it end (step, J-turn: 4 s after the steer; fishhook: 1 s after the return to zero; sine with dwell: 0.5 s after the 1.75 s criterion; sweep: 1 s after; ramp: at the end angle)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 46 -->
     <ScalarVariable name="speed.mode" valueReference="600" description="Speed control through wheel torques (added to the torque inputs)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SpeedMode" start="4"/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 47 -->
     <ScalarVariable name="speed.kp" valueReference="601" description="Speed controller proportional gain (acceleration per speed error)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="100" start="2"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 48 -->
     <ScalarVariable name="speed.ki" valueReference="602" description="Speed controller integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0" max="100" start="0.5"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 49 -->
     <ScalarVariable name="speed.frontDriveShare" valueReference="603" description="Share of the drive force on the front axle (0 = rear-wheel drive)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 50 -->
     <ScalarVariable name="speed.maxAcceleration" valueReference="604" description="Largest commanded acceleration magnitude" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.001" max="50" start="4"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 51 -->
     <ScalarVariable name="road.profile" valueReference="650" description="Built-in road profile (added to the road height inputs)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="RoadProfile" start="1"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 52 -->
     <ScalarVariable name="road.sine.amplitudeLeft" valueReference="651" description="Sine road amplitude, left wheels (Hassan: 10 mm)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0.01"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 53 -->
     <ScalarVariable name="road.sine.amplitudeRight" valueReference="652" description="Sine road amplitude, right wheels (Hassan: 20 mm)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0.02"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 54 -->
     <ScalarVariable name="road.sine.frequency" valueReference="653" description="Sine road frequency" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0.001" max="200" start="1.5"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 55 -->
     <ScalarVariable name="road.iso.class" valueReference="654" description="ISO 8608 road class, 1..8 = A..H" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="8" start="3"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 56 -->
     <ScalarVariable name="road.iso.seed" valueReference="655" description="ISO 8608 random seed (same seed, same road)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 57 -->
     <ScalarVariable name="road.bump.height" valueReference="656" description="Bump height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0.05"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 58 -->
     <ScalarVariable name="road.bump.length" valueReference="657" description="Bump length along the road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="100" start="0.5"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 59 -->
     <ScalarVariable name="road.bump.position" valueReference="658" description="Distance travelled by the front axle where the bump starts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1000000" max="1000000" start="10"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 60 -->
     <ScalarVariable name="steer.steeringWheelAngle" valueReference="10000" description="Steering-wheel angle, positive steers left" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-20" max="20" start="0"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 61 -->
     <ScalarVariable name="steer.rearAngle" valueReference="10001" description="Rear road-wheel steer angle (4WS), positive left" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 62 -->
     <ScalarVariable name="aero.crosswind" valueReference="10002" description="Wind velocity along the vehicle&apos;s +y" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 63 -->
     <ScalarVariable name="body.ax" valueReference="20000" description="Longitudinal acceleration in body axes" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 64 -->
     <ScalarVariable name="body.ay" valueReference="20001" description="Lateral acceleration dv/dt + u r (truck eq 2.15)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 65 -->
     <ScalarVariable name="body.az" valueReference="20017" description="Vertical acceleration dw/dt + p v - q u in body axes, positive up" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 66 -->
     <ScalarVariable name="body.sideslip" valueReference="20002" description="Body slip angle atan2(v, u), positive moving left of the heading" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 67 -->
     <ScalarVariable name="body.u" valueReference="20003" description="Forward velocity of the sprung-mass CG in body axes" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 68 -->
     <ScalarVariable name="body.v" valueReference="20004" description="Lateral velocity in body axes" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 69 -->
     <ScalarVariable name="body.w" valueReference="20005" description="Vertical velocity in body axes" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 70 -->
     <ScalarVariable name="body.rollRate" valueReference="20006" description="Roll rate p (body axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 71 -->
     <ScalarVariable name="body.pitchRate" valueReference="20007" description="Pitch rate q (body axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 72 -->
     <ScalarVariable name="body.yawRate" valueReference="20008" description="Yaw rate r (body axes), positive turning left" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 73 -->
     <ScalarVariable name="body.roll" valueReference="20009" description="Roll angle, positive right side down" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 74 -->
     <ScalarVariable name="body.pitch" valueReference="20010" description="Pitch angle, positive nose down" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 75 -->
     <ScalarVariable name="body.heave" valueReference="20011" description="Heave of the sprung-mass CG above its static height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 76 -->
     <ScalarVariable name="body.speed" valueReference="20012" description="Horizontal speed of the sprung-mass CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 77 -->
     <ScalarVariable name="body.X" valueReference="20013" description="Global X of the sprung-mass CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 78 -->
     <ScalarVariable name="body.Y" valueReference="20014" description="Global Y of the sprung-mass CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 79 -->
     <ScalarVariable name="body.Z" valueReference="20015" description="Global Z of the sprung-mass CG" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 80 -->
     <ScalarVariable name="body.heading" valueReference="20016" description="Heading (yaw angle)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 81 -->
     <ScalarVariable name="steer.rackForce" valueReference="20100" description="Rack force holding the front wheels, positive pushes them left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 82 -->
     <ScalarVariable name="steer.wheelTorque" valueReference="20101" description="Steering-wheel torque for an ideal gear" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 83 -->
     <ScalarVariable name="tyre.etaMax" valueReference="20200" description="Largest friction utilisation of the four wheels" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 84 -->
     <ScalarVariable name="steer.appliedSteeringWheelAngle" valueReference="20300" description="Steering-wheel angle the vehicle sees: input plus built-in program" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 85 -->
     <ScalarVariable name="monitor.timeSpinOut" valueReference="23013" description="First time |body slip angle| reaches 20 deg (-1: never)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 86 -->
     <ScalarVariable name="monitor.timeLTRWarning" valueReference="23006" description="First time max |LTR| exceeds 0.8 (-1: never)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 87 -->
     <ScalarVariable name="monitor.timeLTRLiftOff" valueReference="23007" description="First time max |LTR| reaches 1 (-1: never)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 88 -->
     <ScalarVariable name="monitor.timeEtaSaturation" valueReference="23008" description="First time eta_max reaches 1 (-1: never)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 89 -->
     <ScalarVariable name="monitor.twoWheelLiftOff" valueReference="23009" description="Both wheels of one side 5 cm (2 in, NHTSA) off the road at once, so far" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 90 -->
     <ScalarVariable name="monitor.timeTwoWheelLiftOff" valueReference="23010" description="First time of two-wheel lift-off (-1: never)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 91 -->
     <ScalarVariable name="monitor.mechanism" valueReference="23011" description="Dominant instability mechanism so far: whichever threshold was crossed first" causality="output" variability="discrete" initial="calculated">
       <Enumeration declaredType="InstabilityMechanism"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 92 -->
     <ScalarVariable name="monitor.swd.time1000" valueReference="23024" description="Sine with dwell: time of the 1.0 s yaw-rate criterion, 1.0 s after completion of steer (-1: another program)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 93 -->
     <ScalarVariable name="monitor.swd.time1750" valueReference="23025" description="Sine with dwell: time of the 1.75 s yaw-rate criterion, 1.75 s after completion of steer (-1: another program)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 94 -->
     <ScalarVariable name="monitor.swd.timeLateralDisplacement" valueReference="23026" description="Sine with dwell: time of the lateral displacement criterion, 1.07 s after start of steer (-1: another program)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 95 -->
     <ScalarVariable name="monitor.swd.peakYawRate" valueReference="23020" description="Sine with dwell: peak yaw rate of the steering reversal" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 96 -->
     <ScalarVariable name="monitor.swd.yawRateRatio1000" valueReference="23021" description="Sine with dwell: yaw rate 1.0 s after completion of steer / peak (FMVSS 126: &lt;= 0.35; -1 until known)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 97 -->
     <ScalarVariable name="monitor.swd.yawRateRatio1750" valueReference="23022" description="Sine with dwell: yaw rate 1.75 s after completion of steer / peak (FMVSS 126: &lt;= 0.20; -1 until known)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 98 -->
     <ScalarVariable name="monitor.swd.lateralDisplacement" valueReference="23023" description="Sine with dwell: lateral displacement 1.07 s after start of steer, towards the first steer (-1e9 until known)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 99 -->
     <ScalarVariable name="axle.front.LTR" valueReference="22000" description="Load transfer ratio (Fz_left - Fz_right)/(Fz_left + Fz_right) (truck eq 2.16)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 100 -->
     <ScalarVariable name="axle.front.slipAngle" valueReference="22001" description="Axle slip angle (mean of its two wheels)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 101 -->
     <ScalarVariable name="axle.rear.LTR" valueReference="22100" description="Load transfer ratio (Fz_left - Fz_right)/(Fz_left + Fz_right) (truck eq 2.16)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 102 -->
     <ScalarVariable name="axle.rear.slipAngle" valueReference="22101" description="Axle slip angle (mean of its two wheels)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 103 -->
     <ScalarVariable name="monitor.front.maxAbsLTR" valueReference="23000" description="Running maximum of |LTR|, front axle" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 104 -->
     <ScalarVariable name="monitor.rear.maxAbsLTR" valueReference="23001" description="Running maximum of |LTR|, rear axle" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 105 -->
     <ScalarVariable name="monitor.maxEta" valueReference="23002" description="Running maximum of the friction utilisation eta_max" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 106 -->
     <ScalarVariable name="monitor.maxAbsRoll" valueReference="23003" description="Running maximum of |roll|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 107 -->
     <ScalarVariable name="monitor.maxAbsAy" valueReference="23004" description="Running maximum of |a_y|" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 108 -->
     <ScalarVariable name="monitor.maxAbsSideslip" valueReference="23005" description="Running maximum of |body slip angle|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 109 -->
     <ScalarVariable name="monitor.maxAbsYawRate" valueReference="23012" description="Running maximum of |yaw rate|" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 110 -->
     <ScalarVariable name="monitor.beforeLiftOff.front.maxAbsLTR" valueReference="23030" description="Maximum of |LTR|, front axle up to the first two-wheel lift-off (held after)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 111 -->
     <ScalarVariable name="monitor.beforeLiftOff.rear.maxAbsLTR" valueReference="23031" description="Maximum of |LTR|, rear axle up to the first two-wheel lift-off (held after)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 112 -->
     <ScalarVariable name="monitor.beforeLiftOff.maxEta" valueReference="23032" description="Maximum of the friction utilisation eta_max up to the first two-wheel lift-off (held after)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 114 -->
+    <!-- 113 -->
     <ScalarVariable name="monitor.beforeLiftOff.maxAbsRoll" valueReference="23033" description="Maximum of |roll| up to the first two-wheel lift-off (held after)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 115 -->
+    <!-- 114 -->
     <ScalarVariable name="monitor.beforeLiftOff.maxAbsAy" valueReference="23034" description="Maximum of |a_y| up to the first two-wheel lift-off (held after)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 115 -->
     <ScalarVariable name="monitor.beforeLiftOff.maxAbsSideslip" valueReference="23035" description="Maximum of |body slip angle| up to the first two-wheel lift-off (held after)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 116 -->
     <ScalarVariable name="monitor.beforeLiftOff.maxAbsYawRate" valueReference="23036" description="Maximum of |yaw rate| up to the first two-wheel lift-off (held after)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 117 -->
     <ScalarVariable name="monitor.ltrLiftOff.ay" valueReference="23040" description="Lateral acceleration at the first |LTR| = 1 (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 118 -->
     <ScalarVariable name="monitor.ltrLiftOff.steeringWheelAngle" valueReference="23041" description="Steering-wheel angle at the first |LTR| = 1 (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 119 -->
     <ScalarVariable name="monitor.ltrLiftOff.speed" valueReference="23042" description="Horizontal speed at the first |LTR| = 1 (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 120 -->
     <ScalarVariable name="monitor.ltrLiftOff.roll" valueReference="23043" description="Roll angle at the first |LTR| = 1 (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 121 -->
     <ScalarVariable name="monitor.twoWheelLiftOff.ay" valueReference="23050" description="Lateral acceleration at the first two-wheel lift-off (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 122 -->
     <ScalarVariable name="monitor.twoWheelLiftOff.steeringWheelAngle" valueReference="23051" description="Steering-wheel angle at the first two-wheel lift-off (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 124 -->
+    <!-- 123 -->
     <ScalarVariable name="monitor.twoWheelLiftOff.speed" valueReference="23052" description="Horizontal speed at the first two-wheel lift-off (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- 125 -->
+    <!-- 124 -->
     <ScalarVariable name="monitor.twoWheelLiftOff.roll" valueReference="23053" description="Roll angle at the first two-wheel lift-off (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 126 -->
+    <!-- 125 -->
     <ScalarVariable name="monitor.spinOut.ay" valueReference="23060" description="Lateral acceleration at spin-out (|body slip angle| = 20 deg) (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 127 -->
+    <!-- 126 -->
     <ScalarVariable name="monitor.spinOut.steeringWheelAngle" valueReference="23061" description="Steering-wheel angle at spin-out (|body slip angle| = 20 deg) (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 128 -->
+    <!-- 127 -->
     <ScalarVariable name="monitor.spinOut.speed" valueReference="23062" description="Horizontal speed at spin-out (|body slip angle| = 20 deg) (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- 129 -->
+    <!-- 128 -->
     <ScalarVariable name="monitor.spinOut.roll" valueReference="23063" description="Roll angle at spin-out (|body slip angle| = 20 deg) (0 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 130 -->
+    <!-- 129 -->
     <ScalarVariable name="susp.front.kind" valueReference="1000" description="Suspension architecture" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SuspensionKind" start="1"/>
     </ScalarVariable>
-    <!-- 131 -->
+    <!-- 130 -->
     <ScalarVariable name="susp.front.track" valueReference="1001" description="Track width, contact patch to contact patch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.3" max="4" start="1.55"/>
     </ScalarVariable>
-    <!-- 132 -->
+    <!-- 131 -->
     <ScalarVariable name="susp.front.unsprungMass" valueReference="1002" description="Unsprung mass per wheel (solid axle: half the axle mass)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" max="2000" start="40"/>
     </ScalarVariable>
-    <!-- 133 -->
+    <!-- 132 -->
     <ScalarVariable name="susp.front.axleRollInertia" valueReference="1003" description="Roll inertia of a solid axle about its centre" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" max="5000" start="40"/>
     </ScalarVariable>
-    <!-- 134 -->
+    <!-- 133 -->
     <ScalarVariable name="susp.front.springTrack" valueReference="1004" description="Lateral distance of the spring seats of a solid axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="4" start="1.1"/>
     </ScalarVariable>
-    <!-- 135 -->
+    <!-- 134 -->
     <ScalarVariable name="susp.front.rollCentreHeight" valueReference="1005" description="Roll-centre height above ground at static ride height (Hac eq 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.5" max="2" start="0.05"/>
     </ScalarVariable>
-    <!-- 136 -->
+    <!-- 135 -->
     <ScalarVariable name="susp.front.antiRollBar" valueReference="1006" description="Anti-roll bar stiffness referred to body roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000" start="20000"/>
     </ScalarVariable>
-    <!-- 137 -->
+    <!-- 136 -->
     <ScalarVariable name="susp.front.antiPitch" valueReference="1007" description="Anti-dive (front) or anti-squat (rear) fraction" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 138 -->
+    <!-- 137 -->
     <ScalarVariable name="susp.front.camberRollCoeff" valueReference="1008" description="Camber change per unit body roll of an independent suspension" causality="parameter" variability="fixed" initial="exact">
       <Real min="-2" max="2" start="0.5"/>
     </ScalarVariable>
-    <!-- 139 -->
+    <!-- 138 -->
     <ScalarVariable name="susp.front.spring.kind" valueReference="1010" description="Spring characteristic" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SpringKind" start="1"/>
     </ScalarVariable>
-    <!-- 140 -->
+    <!-- 139 -->
     <ScalarVariable name="susp.front.springRate" valueReference="1011" description="Spring rate at the static position (independent: wheel rate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="30000"/>
     </ScalarVariable>
-    <!-- 141 -->
+    <!-- 140 -->
     <ScalarVariable name="susp.front.spring.progression" valueReference="1012" description="Progression length of the progressive spring" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.08"/>
     </ScalarVariable>
-    <!-- 142 -->
+    <!-- 141 -->
     <ScalarVariable name="susp.front.bumpTravel" valueReference="1013" description="Free compression travel before the bump stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1" start="0.08"/>
     </ScalarVariable>
-    <!-- 143 -->
+    <!-- 142 -->
     <ScalarVariable name="susp.front.reboundTravel" valueReference="1014" description="Free extension travel before the rebound stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1" start="0.1"/>
     </ScalarVariable>
-    <!-- 144 -->
+    <!-- 143 -->
     <ScalarVariable name="susp.front.stopRate" valueReference="1015" description="Stiffness of bump and rebound stops (truck eq 2.4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="500000"/>
     </ScalarVariable>
-    <!-- 145 -->
+    <!-- 144 -->
     <ScalarVariable name="susp.front.spring.tablePoints" valueReference="1016" description="Number of spring table points used" causality="parameter" variability="fixed" initial="exact">
       <Integer min="2" max="8" start="2"/>
     </ScalarVariable>
-    <!-- 146 -->
+    <!-- 145 -->
     <ScalarVariable name="susp.front.spring.tableDeflection[1]" valueReference="1020" description="Spring table: deflection of point 1 (compression positive)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="-0.1"/>
     </ScalarVariable>
-    <!-- 147 -->
+    <!-- 146 -->
     <ScalarVariable name="susp.front.spring.tableDeflection[2]" valueReference="1021" description="Spring table: deflection of point 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0.1"/>
     </ScalarVariable>
-    <!-- 148 -->
+    <!-- 147 -->
     <ScalarVariable name="susp.front.spring.tableDeflection[3]" valueReference="1022" description="Spring table: deflection of point 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 149 -->
+    <!-- 148 -->
     <ScalarVariable name="susp.front.spring.tableDeflection[4]" valueReference="1023" description="Spring table: deflection of point 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 150 -->
+    <!-- 149 -->
     <ScalarVariable name="susp.front.spring.tableDeflection[5]" valueReference="1024" description="Spring table: deflection of point 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 151 -->
+    <!-- 150 -->
     <ScalarVariable name="susp.front.spring.tableDeflection[6]" valueReference="1025" description="Spring table: deflection of point 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 152 -->
+    <!-- 151 -->
     <ScalarVariable name="susp.front.spring.tableDeflection[7]" valueReference="1026" description="Spring table: deflection of point 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 153 -->
+    <!-- 152 -->
     <ScalarVariable name="susp.front.spring.tableDeflection[8]" valueReference="1027" description="Spring table: deflection of point 8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 154 -->
+    <!-- 153 -->
     <ScalarVariable name="susp.front.spring.tableForce[1]" valueReference="1030" description="Spring table: force of point 1 (compression positive)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 155 -->
+    <!-- 154 -->
     <ScalarVariable name="susp.front.spring.tableForce[2]" valueReference="1031" description="Spring table: force of point 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="8000"/>
     </ScalarVariable>
-    <!-- 156 -->
+    <!-- 155 -->
     <ScalarVariable name="susp.front.spring.tableForce[3]" valueReference="1032" description="Spring table: force of point 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 157 -->
+    <!-- 156 -->
     <ScalarVariable name="susp.front.spring.tableForce[4]" valueReference="1033" description="Spring table: force of point 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 158 -->
+    <!-- 157 -->
     <ScalarVariable name="susp.front.spring.tableForce[5]" valueReference="1034" description="Spring table: force of point 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 159 -->
+    <!-- 158 -->
     <ScalarVariable name="susp.front.spring.tableForce[6]" valueReference="1035" description="Spring table: force of point 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 160 -->
+    <!-- 159 -->
     <ScalarVariable name="susp.front.spring.tableForce[7]" valueReference="1036" description="Spring table: force of point 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 161 -->
+    <!-- 160 -->
     <ScalarVariable name="susp.front.spring.tableForce[8]" valueReference="1037" description="Spring table: force of point 8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 162 -->
+    <!-- 161 -->
     <ScalarVariable name="susp.front.air.area" valueReference="1040" description="Air spring effective area A_e (truck eq 2.7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0.0001" max="1" start="0.025"/>
     </ScalarVariable>
-    <!-- 163 -->
+    <!-- 162 -->
     <ScalarVariable name="susp.front.air.pressure" valueReference="1041" description="Air spring absolute pressure at design height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="10000" max="10000000" start="450000"/>
     </ScalarVariable>
-    <!-- 164 -->
+    <!-- 163 -->
     <ScalarVariable name="susp.front.air.atmosphericPressure" valueReference="1042" description="Atmospheric pressure P_a" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="10000" max="200000" start="101325"/>
     </ScalarVariable>
-    <!-- 165 -->
+    <!-- 164 -->
     <ScalarVariable name="susp.front.air.elasticRate" valueReference="1043" description="Air spring elastic stiffness C_e" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="30000"/>
     </ScalarVariable>
-    <!-- 166 -->
+    <!-- 165 -->
     <ScalarVariable name="susp.front.air.pipeRate" valueReference="1044" description="Stiffness coupling bag and pipe air C_v" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <!-- 167 -->
+    <!-- 166 -->
     <ScalarVariable name="susp.front.air.pipeMass" valueReference="1045" description="Equivalent mass of the pipe air M (truck eq 2.6)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" max="1000" start="12"/>
     </ScalarVariable>
-    <!-- 168 -->
+    <!-- 167 -->
     <ScalarVariable name="susp.front.air.pipeDamping" valueReference="1046" description="Quadratic pipe flow resistance K_m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s2/m2" min="0" max="100000000" start="3000"/>
     </ScalarVariable>
-    <!-- 169 -->
+    <!-- 168 -->
     <ScalarVariable name="susp.front.air.levelling" valueReference="1047" description="Levelling valve: pressure set at initialisation to carry the static load at design height" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 170 -->
+    <!-- 169 -->
     <ScalarVariable name="susp.front.damperBump" valueReference="1050" description="Damper coefficient in bump (compression)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="10000000" start="2500"/>
     </ScalarVariable>
-    <!-- 171 -->
+    <!-- 170 -->
     <ScalarVariable name="susp.front.damperRebound" valueReference="1051" description="Damper coefficient in rebound (extension)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="10000000" start="2500"/>
     </ScalarVariable>
-    <!-- 172 -->
+    <!-- 171 -->
     <ScalarVariable name="susp.rear.kind" valueReference="1500" description="Suspension architecture" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SuspensionKind" start="1"/>
     </ScalarVariable>
-    <!-- 173 -->
+    <!-- 172 -->
     <ScalarVariable name="susp.rear.track" valueReference="1501" description="Track width, contact patch to contact patch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.3" max="4" start="1.55"/>
     </ScalarVariable>
-    <!-- 174 -->
+    <!-- 173 -->
     <ScalarVariable name="susp.rear.unsprungMass" valueReference="1502" description="Unsprung mass per wheel (solid axle: half the axle mass)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" max="2000" start="35"/>
     </ScalarVariable>
-    <!-- 175 -->
+    <!-- 174 -->
     <ScalarVariable name="susp.rear.axleRollInertia" valueReference="1503" description="Roll inertia of a solid axle about its centre" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" max="5000" start="40"/>
     </ScalarVariable>
-    <!-- 176 -->
+    <!-- 175 -->
     <ScalarVariable name="susp.rear.springTrack" valueReference="1504" description="Lateral distance of the spring seats of a solid axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="4" start="1.1"/>
     </ScalarVariable>
-    <!-- 177 -->
+    <!-- 176 -->
     <ScalarVariable name="susp.rear.rollCentreHeight" valueReference="1505" description="Roll-centre height above ground at static ride height (Hac eq 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.5" max="2" start="0.1"/>
     </ScalarVariable>
-    <!-- 178 -->
+    <!-- 177 -->
     <ScalarVariable name="susp.rear.antiRollBar" valueReference="1506" description="Anti-roll bar stiffness referred to body roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="10000000" start="8000"/>
     </ScalarVariable>
-    <!-- 179 -->
+    <!-- 178 -->
     <ScalarVariable name="susp.rear.antiPitch" valueReference="1507" description="Anti-dive (front) or anti-squat (rear) fraction" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 180 -->
+    <!-- 179 -->
     <ScalarVariable name="susp.rear.camberRollCoeff" valueReference="1508" description="Camber change per unit body roll of an independent suspension" causality="parameter" variability="fixed" initial="exact">
       <Real min="-2" max="2" start="0.5"/>
     </ScalarVariable>
-    <!-- 181 -->
+    <!-- 180 -->
     <ScalarVariable name="susp.rear.spring.kind" valueReference="1510" description="Spring characteristic" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SpringKind" start="1"/>
     </ScalarVariable>
-    <!-- 182 -->
+    <!-- 181 -->
     <ScalarVariable name="susp.rear.springRate" valueReference="1511" description="Spring rate at the static position (independent: wheel rate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="32000"/>
     </ScalarVariable>
-    <!-- 183 -->
+    <!-- 182 -->
     <ScalarVariable name="susp.rear.spring.progression" valueReference="1512" description="Progression length of the progressive spring" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.08"/>
     </ScalarVariable>
-    <!-- 184 -->
+    <!-- 183 -->
     <ScalarVariable name="susp.rear.bumpTravel" valueReference="1513" description="Free compression travel before the bump stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1" start="0.08"/>
     </ScalarVariable>
-    <!-- 185 -->
+    <!-- 184 -->
     <ScalarVariable name="susp.rear.reboundTravel" valueReference="1514" description="Free extension travel before the rebound stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1" start="0.1"/>
     </ScalarVariable>
-    <!-- 186 -->
+    <!-- 185 -->
     <ScalarVariable name="susp.rear.stopRate" valueReference="1515" description="Stiffness of bump and rebound stops (truck eq 2.4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="500000"/>
     </ScalarVariable>
-    <!-- 187 -->
+    <!-- 186 -->
     <ScalarVariable name="susp.rear.spring.tablePoints" valueReference="1516" description="Number of spring table points used" causality="parameter" variability="fixed" initial="exact">
       <Integer min="2" max="8" start="2"/>
     </ScalarVariable>
-    <!-- 188 -->
+    <!-- 187 -->
     <ScalarVariable name="susp.rear.spring.tableDeflection[1]" valueReference="1520" description="Spring table: deflection of point 1 (compression positive)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="-0.1"/>
     </ScalarVariable>
-    <!-- 189 -->
+    <!-- 188 -->
     <ScalarVariable name="susp.rear.spring.tableDeflection[2]" valueReference="1521" description="Spring table: deflection of point 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0.1"/>
     </ScalarVariable>
-    <!-- 190 -->
+    <!-- 189 -->
     <ScalarVariable name="susp.rear.spring.tableDeflection[3]" valueReference="1522" description="Spring table: deflection of point 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 191 -->
+    <!-- 190 -->
     <ScalarVariable name="susp.rear.spring.tableDeflection[4]" valueReference="1523" description="Spring table: deflection of point 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 192 -->
+    <!-- 191 -->
     <ScalarVariable name="susp.rear.spring.tableDeflection[5]" valueReference="1524" description="Spring table: deflection of point 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 193 -->
+    <!-- 192 -->
     <ScalarVariable name="susp.rear.spring.tableDeflection[6]" valueReference="1525" description="Spring table: deflection of point 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 194 -->
+    <!-- 193 -->
     <ScalarVariable name="susp.rear.spring.tableDeflection[7]" valueReference="1526" description="Spring table: deflection of point 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 195 -->
+    <!-- 194 -->
     <ScalarVariable name="susp.rear.spring.tableDeflection[8]" valueReference="1527" description="Spring table: deflection of point 8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 196 -->
+    <!-- 195 -->
     <ScalarVariable name="susp.rear.spring.tableForce[1]" valueReference="1530" description="Spring table: force of point 1 (compression positive)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 197 -->
+    <!-- 196 -->
     <ScalarVariable name="susp.rear.spring.tableForce[2]" valueReference="1531" description="Spring table: force of point 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="8000"/>
     </ScalarVariable>
-    <!-- 198 -->
+    <!-- 197 -->
     <ScalarVariable name="susp.rear.spring.tableForce[3]" valueReference="1532" description="Spring table: force of point 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 199 -->
+    <!-- 198 -->
     <ScalarVariable name="susp.rear.spring.tableForce[4]" valueReference="1533" description="Spring table: force of point 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 200 -->
+    <!-- 199 -->
     <ScalarVariable name="susp.rear.spring.tableForce[5]" valueReference="1534" description="Spring table: force of point 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 201 -->
+    <!-- 200 -->
     <ScalarVariable name="susp.rear.spring.tableForce[6]" valueReference="1535" description="Spring table: force of point 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 202 -->
+    <!-- 201 -->
     <ScalarVariable name="susp.rear.spring.tableForce[7]" valueReference="1536" description="Spring table: force of point 7" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 203 -->
+    <!-- 202 -->
     <ScalarVariable name="susp.rear.spring.tableForce[8]" valueReference="1537" description="Spring table: force of point 8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-10000000" max="10000000" start="0"/>
     </ScalarVariable>
-    <!-- 204 -->
+    <!-- 203 -->
     <ScalarVariable name="susp.rear.air.area" valueReference="1540" description="Air spring effective area A_e (truck eq 2.7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0.0001" max="1" start="0.025"/>
     </ScalarVariable>
-    <!-- 205 -->
+    <!-- 204 -->
     <ScalarVariable name="susp.rear.air.pressure" valueReference="1541" description="Air spring absolute pressure at design height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="10000" max="10000000" start="450000"/>
     </ScalarVariable>
-    <!-- 206 -->
+    <!-- 205 -->
     <ScalarVariable name="susp.rear.air.atmosphericPressure" valueReference="1542" description="Atmospheric pressure P_a" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="10000" max="200000" start="101325"/>
     </ScalarVariable>
-    <!-- 207 -->
+    <!-- 206 -->
     <ScalarVariable name="susp.rear.air.elasticRate" valueReference="1543" description="Air spring elastic stiffness C_e" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="30000"/>
     </ScalarVariable>
-    <!-- 208 -->
+    <!-- 207 -->
     <ScalarVariable name="susp.rear.air.pipeRate" valueReference="1544" description="Stiffness coupling bag and pipe air C_v" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="100000000" start="50000"/>
     </ScalarVariable>
-    <!-- 209 -->
+    <!-- 208 -->
     <ScalarVariable name="susp.rear.air.pipeMass" valueReference="1545" description="Equivalent mass of the pipe air M (truck eq 2.6)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" max="1000" start="12"/>
     </ScalarVariable>
-    <!-- 210 -->
+    <!-- 209 -->
     <ScalarVariable name="susp.rear.air.pipeDamping" valueReference="1546" description="Quadratic pipe flow resistance K_m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s2/m2" min="0" max="100000000" start="3000"/>
     </ScalarVariable>
-    <!-- 211 -->
+    <!-- 210 -->
     <ScalarVariable name="susp.rear.air.levelling" valueReference="1547" description="Levelling valve: pressure set at initialisation to carry the static load at design height" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 212 -->
+    <!-- 211 -->
     <ScalarVariable name="susp.rear.damperBump" valueReference="1550" description="Damper coefficient in bump (compression)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="10000000" start="2500"/>
     </ScalarVariable>
-    <!-- 213 -->
+    <!-- 212 -->
     <ScalarVariable name="susp.rear.damperRebound" valueReference="1551" description="Damper coefficient in rebound (extension)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="10000000" start="2500"/>
     </ScalarVariable>
-    <!-- 214 -->
+    <!-- 213 -->
     <ScalarVariable name="tyre.front.law" valueReference="2000" description="Tyre force law" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="TyreLaw" start="1"/>
     </ScalarVariable>
-    <!-- 215 -->
+    <!-- 214 -->
     <ScalarVariable name="tyre.front.vertical.stiffness" valueReference="2001" description="Radial tyre stiffness (Hassan eq 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1000" max="100000000" start="250000"/>
     </ScalarVariable>
-    <!-- 216 -->
+    <!-- 215 -->
     <ScalarVariable name="tyre.front.vertical.damping" valueReference="2002" description="Radial tyre damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="300"/>
     </ScalarVariable>
-    <!-- 217 -->
+    <!-- 216 -->
     <ScalarVariable name="tyre.front.relaxation.sigmaKappa" valueReference="2003" description="Longitudinal relaxation length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.1"/>
     </ScalarVariable>
-    <!-- 218 -->
+    <!-- 217 -->
     <ScalarVariable name="tyre.front.relaxation.sigmaAlpha" valueReference="2004" description="Lateral relaxation length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.3"/>
     </ScalarVariable>
-    <!-- 219 -->
+    <!-- 218 -->
     <ScalarVariable name="tyre.front.lowSpeed.vLow" valueReference="2005" description="Speed below which low-speed contact damping fades in" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="0.001" max="20" start="2"/>
     </ScalarVariable>
-    <!-- 220 -->
+    <!-- 219 -->
     <ScalarVariable name="tyre.front.lowSpeed.cKappa" valueReference="2006" description="Low-speed longitudinal damping, slip per slip speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/m" min="0" max="10" start="0.075"/>
     </ScalarVariable>
-    <!-- 221 -->
+    <!-- 220 -->
     <ScalarVariable name="tyre.front.lowSpeed.cAlpha" valueReference="2007" description="Low-speed lateral damping, slip per lateral speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/m" min="0" max="10" start="0.15"/>
     </ScalarVariable>
-    <!-- 222 -->
+    <!-- 221 -->
     <ScalarVariable name="tyre.front.rollingResistance" valueReference="2008" description="Rolling resistance coefficient f_r" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0.012"/>
     </ScalarVariable>
-    <!-- 223 -->
+    <!-- 222 -->
     <ScalarVariable name="tyre.front.rollingResistanceSpeed" valueReference="2009" description="Circumferential speed over which rolling resistance builds up" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="0.0001" max="10" start="0.1"/>
     </ScalarVariable>
-    <!-- 224 -->
+    <!-- 223 -->
     <ScalarVariable name="tyre.front.linear.corneringStiffness" valueReference="2010" description="Linear law: cornering stiffness at nominal load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" min="0" max="10000000" start="60000"/>
     </ScalarVariable>
-    <!-- 225 -->
+    <!-- 224 -->
     <ScalarVariable name="tyre.front.linear.slipStiffness" valueReference="2011" description="Linear law: longitudinal slip stiffness at nominal load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="10000000" start="80000"/>
     </ScalarVariable>
-    <!-- 226 -->
+    <!-- 225 -->
     <ScalarVariable name="tyre.front.linear.FzNominal" valueReference="2012" description="Linear law: nominal load of the stiffnesses" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="1000000" start="4000"/>
     </ScalarVariable>
-    <!-- 227 -->
+    <!-- 226 -->
     <ScalarVariable name="tyre.front.linear.trail" valueReference="2013" description="Linear law: pneumatic trail" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="0.5" start="0.025"/>
     </ScalarVariable>
-    <!-- 228 -->
+    <!-- 227 -->
     <ScalarVariable name="tyre.front.linear.mu" valueReference="2014" description="Linear law: friction coefficient reported for utilisation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="1"/>
     </ScalarVariable>
-    <!-- 229 -->
+    <!-- 228 -->
     <ScalarVariable name="tyre.front.burckhardt.dryAsphalt.C1" valueReference="2020" description="Burckhardt dry asphalt C1 (truck Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="1.281"/>
     </ScalarVariable>
-    <!-- 230 -->
+    <!-- 229 -->
     <ScalarVariable name="tyre.front.burckhardt.dryAsphalt.C2" valueReference="2021" description="Burckhardt dry asphalt C2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10000" start="23.99"/>
     </ScalarVariable>
-    <!-- 231 -->
+    <!-- 230 -->
     <ScalarVariable name="tyre.front.burckhardt.dryAsphalt.C3" valueReference="2022" description="Burckhardt dry asphalt C3" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0.52"/>
     </ScalarVariable>
-    <!-- 232 -->
+    <!-- 231 -->
     <ScalarVariable name="tyre.front.burckhardt.wetGravel.C1" valueReference="2023" description="Burckhardt wet gravel C1" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0.4004"/>
     </ScalarVariable>
-    <!-- 233 -->
+    <!-- 232 -->
     <ScalarVariable name="tyre.front.burckhardt.wetGravel.C2" valueReference="2024" description="Burckhardt wet gravel C2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10000" start="33.708"/>
     </ScalarVariable>
-    <!-- 234 -->
+    <!-- 233 -->
     <ScalarVariable name="tyre.front.burckhardt.wetGravel.C3" valueReference="2025" description="Burckhardt wet gravel C3" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0.1204"/>
     </ScalarVariable>
-    <!-- 235 -->
+    <!-- 234 -->
     <ScalarVariable name="tyre.front.burckhardt.ice.C1" valueReference="2026" description="Burckhardt ice C1" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0.05"/>
     </ScalarVariable>
-    <!-- 236 -->
+    <!-- 235 -->
     <ScalarVariable name="tyre.front.burckhardt.ice.C2" valueReference="2027" description="Burckhardt ice C2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10000" start="306.39"/>
     </ScalarVariable>
-    <!-- 237 -->
+    <!-- 236 -->
     <ScalarVariable name="tyre.front.burckhardt.ice.C3" valueReference="2028" description="Burckhardt ice C3" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0"/>
     </ScalarVariable>
-    <!-- 238 -->
+    <!-- 237 -->
     <ScalarVariable name="tyre.front.burckhardt.trail" valueReference="2029" description="Burckhardt law: pneumatic trail at small slip" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="0.5" start="0.025"/>
     </ScalarVariable>
-    <!-- 239 -->
+    <!-- 238 -->
     <ScalarVariable name="tyre.front.mf.FNOMIN" valueReference="2040" description="MF nominal load F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="1000000" start="4000"/>
     </ScalarVariable>
-    <!-- 240 -->
+    <!-- 239 -->
     <ScalarVariable name="tyre.front.mf.UNLOADED_RADIUS" valueReference="2041" description="MF unloaded radius R_0 (scales the trail)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="3" start="0.31"/>
     </ScalarVariable>
-    <!-- 241 -->
+    <!-- 240 -->
     <ScalarVariable name="tyre.front.mf.PCX1" valueReference="2042" description="MF longitudinal shape factor C_x" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="5" start="1.65"/>
     </ScalarVariable>
-    <!-- 242 -->
+    <!-- 241 -->
     <ScalarVariable name="tyre.front.mf.PDX1" valueReference="2043" description="MF longitudinal friction mu_x at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="5" start="1.1"/>
     </ScalarVariable>
-    <!-- 243 -->
+    <!-- 242 -->
     <ScalarVariable name="tyre.front.mf.PDX2" valueReference="2044" description="MF variation of mu_x with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-5" max="5" start="-0.08"/>
     </ScalarVariable>
-    <!-- 244 -->
+    <!-- 243 -->
     <ScalarVariable name="tyre.front.mf.PDX3" valueReference="2045" description="MF variation of mu_x with camber squared" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 245 -->
+    <!-- 244 -->
     <ScalarVariable name="tyre.front.mf.PEX1" valueReference="2046" description="MF longitudinal curvature E_x at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="1" start="0.3"/>
     </ScalarVariable>
-    <!-- 246 -->
+    <!-- 245 -->
     <ScalarVariable name="tyre.front.mf.PEX2" valueReference="2047" description="MF variation of E_x with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 247 -->
+    <!-- 246 -->
     <ScalarVariable name="tyre.front.mf.PEX3" valueReference="2048" description="MF variation of E_x with load squared" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 248 -->
+    <!-- 247 -->
     <ScalarVariable name="tyre.front.mf.PEX4" valueReference="2049" description="MF E_x asymmetry drive/brake" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 249 -->
+    <!-- 248 -->
     <ScalarVariable name="tyre.front.mf.PKX1" valueReference="2050" description="MF slip stiffness per load K_x/F_z at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1000" start="20"/>
     </ScalarVariable>
-    <!-- 250 -->
+    <!-- 249 -->
     <ScalarVariable name="tyre.front.mf.PKX2" valueReference="2051" description="MF variation of K_x/F_z with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 251 -->
+    <!-- 250 -->
     <ScalarVariable name="tyre.front.mf.PKX3" valueReference="2052" description="MF exponential variation of K_x/F_z with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 252 -->
+    <!-- 251 -->
     <ScalarVariable name="tyre.front.mf.PHX1" valueReference="2053" description="MF horizontal shift S_hx at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 253 -->
+    <!-- 252 -->
     <ScalarVariable name="tyre.front.mf.PHX2" valueReference="2054" description="MF variation of S_hx with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 254 -->
+    <!-- 253 -->
     <ScalarVariable name="tyre.front.mf.PVX1" valueReference="2055" description="MF vertical shift S_vx/F_z at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 255 -->
+    <!-- 254 -->
     <ScalarVariable name="tyre.front.mf.PVX2" valueReference="2056" description="MF variation of S_vx/F_z with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 256 -->
+    <!-- 255 -->
     <ScalarVariable name="tyre.front.mf.PCY1" valueReference="2057" description="MF lateral shape factor C_y" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="5" start="1.3"/>
     </ScalarVariable>
-    <!-- 257 -->
+    <!-- 256 -->
     <ScalarVariable name="tyre.front.mf.PDY1" valueReference="2058" description="MF lateral friction mu_y at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="5" start="1"/>
     </ScalarVariable>
-    <!-- 258 -->
+    <!-- 257 -->
     <ScalarVariable name="tyre.front.mf.PDY2" valueReference="2059" description="MF variation of mu_y with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-5" max="5" start="-0.08"/>
     </ScalarVariable>
-    <!-- 259 -->
+    <!-- 258 -->
     <ScalarVariable name="tyre.front.mf.PDY3" valueReference="2060" description="MF variation of mu_y with camber squared" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 260 -->
+    <!-- 259 -->
     <ScalarVariable name="tyre.front.mf.PEY1" valueReference="2061" description="MF lateral curvature E_y at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="1" start="-1"/>
     </ScalarVariable>
-    <!-- 261 -->
+    <!-- 260 -->
     <ScalarVariable name="tyre.front.mf.PEY2" valueReference="2062" description="MF variation of E_y with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 262 -->
+    <!-- 261 -->
     <ScalarVariable name="tyre.front.mf.PKY1" valueReference="2063" description="MF maximum cornering stiffness per nominal load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="0" max="1000" start="17"/>
     </ScalarVariable>
-    <!-- 263 -->
+    <!-- 262 -->
     <ScalarVariable name="tyre.front.mf.PKY2" valueReference="2064" description="MF load of peak cornering stiffness, in F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="100" start="1.7"/>
     </ScalarVariable>
-    <!-- 264 -->
+    <!-- 263 -->
     <ScalarVariable name="tyre.front.mf.PKY3" valueReference="2065" description="MF variation of K_y with |camber|" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 265 -->
+    <!-- 264 -->
     <ScalarVariable name="tyre.front.mf.PHY1" valueReference="2066" description="MF horizontal shift S_hy at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 266 -->
+    <!-- 265 -->
     <ScalarVariable name="tyre.front.mf.PHY2" valueReference="2067" description="MF variation of S_hy with load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 267 -->
+    <!-- 266 -->
     <ScalarVariable name="tyre.front.mf.PHY3" valueReference="2068" description="MF camber thrust as equivalent slip angle" causality="parameter" variability="fixed" initial="exact">
       <Real min="-10" max="10" start="0.05"/>
     </ScalarVariable>
-    <!-- 268 -->
+    <!-- 267 -->
     <ScalarVariable name="tyre.front.mf.PVY1" valueReference="2069" description="MF vertical shift S_vy/F_z at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 269 -->
+    <!-- 268 -->
     <ScalarVariable name="tyre.front.mf.PVY2" valueReference="2070" description="MF variation of S_vy/F_z with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 270 -->
+    <!-- 269 -->
     <ScalarVariable name="tyre.front.mf.PVY3" valueReference="2071" description="MF variation of S_vy/F_z with camber" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 271 -->
+    <!-- 270 -->
     <ScalarVariable name="tyre.front.mf.PVY4" valueReference="2072" description="MF variation of S_vy/F_z with camber and load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 272 -->
+    <!-- 271 -->
     <ScalarVariable name="tyre.front.mf.QDZ1" valueReference="2073" description="MF pneumatic trail at small slip per unloaded radius" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.08"/>
     </ScalarVariable>
-    <!-- 273 -->
+    <!-- 272 -->
     <ScalarVariable name="tyre.front.mf.QDZ2" valueReference="2074" description="MF variation of the trail with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 274 -->
+    <!-- 273 -->
     <ScalarVariable name="tyre.front.mf.LMUX" valueReference="2075" description="MF scale factor of mu_x" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10" start="1"/>
     </ScalarVariable>
-    <!-- 275 -->
+    <!-- 274 -->
     <ScalarVariable name="tyre.front.mf.LMUY" valueReference="2076" description="MF scale factor of mu_y" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10" start="1"/>
     </ScalarVariable>
-    <!-- 276 -->
+    <!-- 275 -->
     <ScalarVariable name="wheel.front.inertia" valueReference="2100" description="Wheel spin inertia J_w (truck eq 2.8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.001" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- 277 -->
+    <!-- 276 -->
     <ScalarVariable name="wheel.front.rollingRadius" valueReference="2101" description="Effective rolling radius R_e" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="3" start="0.3"/>
     </ScalarVariable>
-    <!-- 278 -->
+    <!-- 277 -->
     <ScalarVariable name="wheel.front.unloadedRadius" valueReference="2102" description="Unloaded tyre radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="3" start="0.31"/>
     </ScalarVariable>
-    <!-- 279 -->
+    <!-- 278 -->
     <ScalarVariable name="steer.front.compliance" valueReference="2110" description="Lateral-force steer compliance K_F (Hac eq 18)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/N" displayUnit="deg/kN" min="0" max="0.0001" start="2e-7"/>
     </ScalarVariable>
-    <!-- 280 -->
+    <!-- 279 -->
     <ScalarVariable name="tyre.rear.law" valueReference="2500" description="Tyre force law" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="TyreLaw" start="1"/>
     </ScalarVariable>
-    <!-- 281 -->
+    <!-- 280 -->
     <ScalarVariable name="tyre.rear.vertical.stiffness" valueReference="2501" description="Radial tyre stiffness (Hassan eq 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1000" max="100000000" start="250000"/>
     </ScalarVariable>
-    <!-- 282 -->
+    <!-- 281 -->
     <ScalarVariable name="tyre.rear.vertical.damping" valueReference="2502" description="Radial tyre damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="300"/>
     </ScalarVariable>
-    <!-- 283 -->
+    <!-- 282 -->
     <ScalarVariable name="tyre.rear.relaxation.sigmaKappa" valueReference="2503" description="Longitudinal relaxation length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.1"/>
     </ScalarVariable>
-    <!-- 284 -->
+    <!-- 283 -->
     <ScalarVariable name="tyre.rear.relaxation.sigmaAlpha" valueReference="2504" description="Lateral relaxation length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.3"/>
     </ScalarVariable>
-    <!-- 285 -->
+    <!-- 284 -->
     <ScalarVariable name="tyre.rear.lowSpeed.vLow" valueReference="2505" description="Speed below which low-speed contact damping fades in" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="0.001" max="20" start="2"/>
     </ScalarVariable>
-    <!-- 286 -->
+    <!-- 285 -->
     <ScalarVariable name="tyre.rear.lowSpeed.cKappa" valueReference="2506" description="Low-speed longitudinal damping, slip per slip speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/m" min="0" max="10" start="0.075"/>
     </ScalarVariable>
-    <!-- 287 -->
+    <!-- 286 -->
     <ScalarVariable name="tyre.rear.lowSpeed.cAlpha" valueReference="2507" description="Low-speed lateral damping, slip per lateral speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/m" min="0" max="10" start="0.15"/>
     </ScalarVariable>
-    <!-- 288 -->
+    <!-- 287 -->
     <ScalarVariable name="tyre.rear.rollingResistance" valueReference="2508" description="Rolling resistance coefficient f_r" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0.012"/>
     </ScalarVariable>
-    <!-- 289 -->
+    <!-- 288 -->
     <ScalarVariable name="tyre.rear.rollingResistanceSpeed" valueReference="2509" description="Circumferential speed over which rolling resistance builds up" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="0.0001" max="10" start="0.1"/>
     </ScalarVariable>
-    <!-- 290 -->
+    <!-- 289 -->
     <ScalarVariable name="tyre.rear.linear.corneringStiffness" valueReference="2510" description="Linear law: cornering stiffness at nominal load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/rad" min="0" max="10000000" start="60000"/>
     </ScalarVariable>
-    <!-- 291 -->
+    <!-- 290 -->
     <ScalarVariable name="tyre.rear.linear.slipStiffness" valueReference="2511" description="Linear law: longitudinal slip stiffness at nominal load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="10000000" start="80000"/>
     </ScalarVariable>
-    <!-- 292 -->
+    <!-- 291 -->
     <ScalarVariable name="tyre.rear.linear.FzNominal" valueReference="2512" description="Linear law: nominal load of the stiffnesses" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="1000000" start="4000"/>
     </ScalarVariable>
-    <!-- 293 -->
+    <!-- 292 -->
     <ScalarVariable name="tyre.rear.linear.trail" valueReference="2513" description="Linear law: pneumatic trail" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="0.5" start="0.025"/>
     </ScalarVariable>
-    <!-- 294 -->
+    <!-- 293 -->
     <ScalarVariable name="tyre.rear.linear.mu" valueReference="2514" description="Linear law: friction coefficient reported for utilisation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="1"/>
     </ScalarVariable>
-    <!-- 295 -->
+    <!-- 294 -->
     <ScalarVariable name="tyre.rear.burckhardt.dryAsphalt.C1" valueReference="2520" description="Burckhardt dry asphalt C1 (truck Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="1.281"/>
     </ScalarVariable>
-    <!-- 296 -->
+    <!-- 295 -->
     <ScalarVariable name="tyre.rear.burckhardt.dryAsphalt.C2" valueReference="2521" description="Burckhardt dry asphalt C2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10000" start="23.99"/>
     </ScalarVariable>
-    <!-- 297 -->
+    <!-- 296 -->
     <ScalarVariable name="tyre.rear.burckhardt.dryAsphalt.C3" valueReference="2522" description="Burckhardt dry asphalt C3" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0.52"/>
     </ScalarVariable>
-    <!-- 298 -->
+    <!-- 297 -->
     <ScalarVariable name="tyre.rear.burckhardt.wetGravel.C1" valueReference="2523" description="Burckhardt wet gravel C1" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0.4004"/>
     </ScalarVariable>
-    <!-- 299 -->
+    <!-- 298 -->
     <ScalarVariable name="tyre.rear.burckhardt.wetGravel.C2" valueReference="2524" description="Burckhardt wet gravel C2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10000" start="33.708"/>
     </ScalarVariable>
-    <!-- 300 -->
+    <!-- 299 -->
     <ScalarVariable name="tyre.rear.burckhardt.wetGravel.C3" valueReference="2525" description="Burckhardt wet gravel C3" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0.1204"/>
     </ScalarVariable>
-    <!-- 301 -->
+    <!-- 300 -->
     <ScalarVariable name="tyre.rear.burckhardt.ice.C1" valueReference="2526" description="Burckhardt ice C1" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0.05"/>
     </ScalarVariable>
-    <!-- 302 -->
+    <!-- 301 -->
     <ScalarVariable name="tyre.rear.burckhardt.ice.C2" valueReference="2527" description="Burckhardt ice C2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10000" start="306.39"/>
     </ScalarVariable>
-    <!-- 303 -->
+    <!-- 302 -->
     <ScalarVariable name="tyre.rear.burckhardt.ice.C3" valueReference="2528" description="Burckhardt ice C3" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="3" start="0"/>
     </ScalarVariable>
-    <!-- 304 -->
+    <!-- 303 -->
     <ScalarVariable name="tyre.rear.burckhardt.trail" valueReference="2529" description="Burckhardt law: pneumatic trail at small slip" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="0.5" start="0.025"/>
     </ScalarVariable>
-    <!-- 305 -->
+    <!-- 304 -->
     <ScalarVariable name="tyre.rear.mf.FNOMIN" valueReference="2540" description="MF nominal load F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="1000000" start="4000"/>
     </ScalarVariable>
-    <!-- 306 -->
+    <!-- 305 -->
     <ScalarVariable name="tyre.rear.mf.UNLOADED_RADIUS" valueReference="2541" description="MF unloaded radius R_0 (scales the trail)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="3" start="0.31"/>
     </ScalarVariable>
-    <!-- 307 -->
+    <!-- 306 -->
     <ScalarVariable name="tyre.rear.mf.PCX1" valueReference="2542" description="MF longitudinal shape factor C_x" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="5" start="1.65"/>
     </ScalarVariable>
-    <!-- 308 -->
+    <!-- 307 -->
     <ScalarVariable name="tyre.rear.mf.PDX1" valueReference="2543" description="MF longitudinal friction mu_x at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="5" start="1.1"/>
     </ScalarVariable>
-    <!-- 309 -->
+    <!-- 308 -->
     <ScalarVariable name="tyre.rear.mf.PDX2" valueReference="2544" description="MF variation of mu_x with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-5" max="5" start="-0.08"/>
     </ScalarVariable>
-    <!-- 310 -->
+    <!-- 309 -->
     <ScalarVariable name="tyre.rear.mf.PDX3" valueReference="2545" description="MF variation of mu_x with camber squared" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 311 -->
+    <!-- 310 -->
     <ScalarVariable name="tyre.rear.mf.PEX1" valueReference="2546" description="MF longitudinal curvature E_x at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="1" start="0.3"/>
     </ScalarVariable>
-    <!-- 312 -->
+    <!-- 311 -->
     <ScalarVariable name="tyre.rear.mf.PEX2" valueReference="2547" description="MF variation of E_x with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 313 -->
+    <!-- 312 -->
     <ScalarVariable name="tyre.rear.mf.PEX3" valueReference="2548" description="MF variation of E_x with load squared" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 314 -->
+    <!-- 313 -->
     <ScalarVariable name="tyre.rear.mf.PEX4" valueReference="2549" description="MF E_x asymmetry drive/brake" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 315 -->
+    <!-- 314 -->
     <ScalarVariable name="tyre.rear.mf.PKX1" valueReference="2550" description="MF slip stiffness per load K_x/F_z at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1000" start="20"/>
     </ScalarVariable>
-    <!-- 316 -->
+    <!-- 315 -->
     <ScalarVariable name="tyre.rear.mf.PKX2" valueReference="2551" description="MF variation of K_x/F_z with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 317 -->
+    <!-- 316 -->
     <ScalarVariable name="tyre.rear.mf.PKX3" valueReference="2552" description="MF exponential variation of K_x/F_z with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 318 -->
+    <!-- 317 -->
     <ScalarVariable name="tyre.rear.mf.PHX1" valueReference="2553" description="MF horizontal shift S_hx at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 319 -->
+    <!-- 318 -->
     <ScalarVariable name="tyre.rear.mf.PHX2" valueReference="2554" description="MF variation of S_hx with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 320 -->
+    <!-- 319 -->
     <ScalarVariable name="tyre.rear.mf.PVX1" valueReference="2555" description="MF vertical shift S_vx/F_z at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 321 -->
+    <!-- 320 -->
     <ScalarVariable name="tyre.rear.mf.PVX2" valueReference="2556" description="MF variation of S_vx/F_z with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 322 -->
+    <!-- 321 -->
     <ScalarVariable name="tyre.rear.mf.PCY1" valueReference="2557" description="MF lateral shape factor C_y" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.1" max="5" start="1.3"/>
     </ScalarVariable>
-    <!-- 323 -->
+    <!-- 322 -->
     <ScalarVariable name="tyre.rear.mf.PDY1" valueReference="2558" description="MF lateral friction mu_y at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="5" start="1"/>
     </ScalarVariable>
-    <!-- 324 -->
+    <!-- 323 -->
     <ScalarVariable name="tyre.rear.mf.PDY2" valueReference="2559" description="MF variation of mu_y with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-5" max="5" start="-0.08"/>
     </ScalarVariable>
-    <!-- 325 -->
+    <!-- 324 -->
     <ScalarVariable name="tyre.rear.mf.PDY3" valueReference="2560" description="MF variation of mu_y with camber squared" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 326 -->
+    <!-- 325 -->
     <ScalarVariable name="tyre.rear.mf.PEY1" valueReference="2561" description="MF lateral curvature E_y at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="1" start="-1"/>
     </ScalarVariable>
-    <!-- 327 -->
+    <!-- 326 -->
     <ScalarVariable name="tyre.rear.mf.PEY2" valueReference="2562" description="MF variation of E_y with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 328 -->
+    <!-- 327 -->
     <ScalarVariable name="tyre.rear.mf.PKY1" valueReference="2563" description="MF maximum cornering stiffness per nominal load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="0" max="1000" start="17"/>
     </ScalarVariable>
-    <!-- 329 -->
+    <!-- 328 -->
     <ScalarVariable name="tyre.rear.mf.PKY2" valueReference="2564" description="MF load of peak cornering stiffness, in F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="100" start="1.7"/>
     </ScalarVariable>
-    <!-- 330 -->
+    <!-- 329 -->
     <ScalarVariable name="tyre.rear.mf.PKY3" valueReference="2565" description="MF variation of K_y with |camber|" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 331 -->
+    <!-- 330 -->
     <ScalarVariable name="tyre.rear.mf.PHY1" valueReference="2566" description="MF horizontal shift S_hy at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 332 -->
+    <!-- 331 -->
     <ScalarVariable name="tyre.rear.mf.PHY2" valueReference="2567" description="MF variation of S_hy with load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 333 -->
+    <!-- 332 -->
     <ScalarVariable name="tyre.rear.mf.PHY3" valueReference="2568" description="MF camber thrust as equivalent slip angle" causality="parameter" variability="fixed" initial="exact">
       <Real min="-10" max="10" start="0.05"/>
     </ScalarVariable>
-    <!-- 334 -->
+    <!-- 333 -->
     <ScalarVariable name="tyre.rear.mf.PVY1" valueReference="2569" description="MF vertical shift S_vy/F_z at F_z0" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 335 -->
+    <!-- 334 -->
     <ScalarVariable name="tyre.rear.mf.PVY2" valueReference="2570" description="MF variation of S_vy/F_z with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 336 -->
+    <!-- 335 -->
     <ScalarVariable name="tyre.rear.mf.PVY3" valueReference="2571" description="MF variation of S_vy/F_z with camber" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 337 -->
+    <!-- 336 -->
     <ScalarVariable name="tyre.rear.mf.PVY4" valueReference="2572" description="MF variation of S_vy/F_z with camber and load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 338 -->
+    <!-- 337 -->
     <ScalarVariable name="tyre.rear.mf.QDZ1" valueReference="2573" description="MF pneumatic trail at small slip per unloaded radius" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.08"/>
     </ScalarVariable>
-    <!-- 339 -->
+    <!-- 338 -->
     <ScalarVariable name="tyre.rear.mf.QDZ2" valueReference="2574" description="MF variation of the trail with load" causality="parameter" variability="fixed" initial="exact">
       <Real min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 340 -->
+    <!-- 339 -->
     <ScalarVariable name="tyre.rear.mf.LMUX" valueReference="2575" description="MF scale factor of mu_x" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10" start="1"/>
     </ScalarVariable>
-    <!-- 341 -->
+    <!-- 340 -->
     <ScalarVariable name="tyre.rear.mf.LMUY" valueReference="2576" description="MF scale factor of mu_y" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="10" start="1"/>
     </ScalarVariable>
-    <!-- 342 -->
+    <!-- 341 -->
     <ScalarVariable name="wheel.rear.inertia" valueReference="2600" description="Wheel spin inertia J_w (truck eq 2.8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.001" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- 343 -->
+    <!-- 342 -->
     <ScalarVariable name="wheel.rear.rollingRadius" valueReference="2601" description="Effective rolling radius R_e" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="3" start="0.3"/>
     </ScalarVariable>
-    <!-- 344 -->
+    <!-- 343 -->
     <ScalarVariable name="wheel.rear.unloadedRadius" valueReference="2602" description="Unloaded tyre radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="3" start="0.31"/>
     </ScalarVariable>
-    <!-- 345 -->
+    <!-- 344 -->
     <ScalarVariable name="steer.rear.compliance" valueReference="2610" description="Lateral-force steer compliance K_F (Hac eq 18)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/N" displayUnit="deg/kN" min="0" max="0.0001" start="0"/>
     </ScalarVariable>
-    <!-- 346 -->
+    <!-- 345 -->
     <ScalarVariable name="tyre.fl.surface" valueReference="3000" description="Road surface under the wheel (Burckhardt law)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Surface" start="1"/>
     </ScalarVariable>
-    <!-- 347 -->
+    <!-- 346 -->
     <ScalarVariable name="tyre.fr.surface" valueReference="3001" description="Road surface under the wheel (Burckhardt law)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Surface" start="1"/>
     </ScalarVariable>
-    <!-- 348 -->
+    <!-- 347 -->
     <ScalarVariable name="tyre.rl.surface" valueReference="3002" description="Road surface under the wheel (Burckhardt law)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Surface" start="1"/>
     </ScalarVariable>
-    <!-- 349 -->
+    <!-- 348 -->
     <ScalarVariable name="tyre.rr.surface" valueReference="3003" description="Road surface under the wheel (Burckhardt law)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Surface" start="1"/>
     </ScalarVariable>
-    <!-- 350 -->
+    <!-- 349 -->
     <ScalarVariable name="wheel.fl.driveTorque" valueReference="10100" description="Drive torque, positive drives forward" causality="input" variability="continuous">
       <Real unit="N.m" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
-    <!-- 351 -->
+    <!-- 350 -->
     <ScalarVariable name="wheel.fl.brakeTorque" valueReference="10101" description="Brake torque capacity, opposes rotation and holds a stopped wheel" causality="input" variability="continuous">
       <Real unit="N.m" min="0" max="100000" start="0"/>
     </ScalarVariable>
-    <!-- 352 -->
+    <!-- 351 -->
     <ScalarVariable name="road.fl.height" valueReference="10102" description="Road height under the wheel, positive up" causality="input" variability="continuous">
       <Real unit="m" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 353 -->
+    <!-- 352 -->
     <ScalarVariable name="road.fl.heightRate" valueReference="10103" description="Rate of the road height (for tyre damping)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 354 -->
+    <!-- 353 -->
     <ScalarVariable name="road.fl.frictionScale" valueReference="10104" description="Friction scale at the wheel, 1 = nominal" causality="input" variability="continuous">
       <Real min="0" max="5" start="1"/>
     </ScalarVariable>
-    <!-- 355 -->
+    <!-- 354 -->
     <ScalarVariable name="susp.fl.damperScale" valueReference="10105" description="Semi-active damper scale (1 = passive)" causality="input" variability="continuous">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <!-- 356 -->
+    <!-- 355 -->
     <ScalarVariable name="susp.fl.activeForce" valueReference="10106" description="Active suspension force, positive pushes body up and wheel down" causality="input" variability="continuous">
       <Real unit="N" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- 357 -->
+    <!-- 356 -->
     <ScalarVariable name="wheel.fr.driveTorque" valueReference="10120" description="Drive torque, positive drives forward" causality="input" variability="continuous">
       <Real unit="N.m" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
-    <!-- 358 -->
+    <!-- 357 -->
     <ScalarVariable name="wheel.fr.brakeTorque" valueReference="10121" description="Brake torque capacity, opposes rotation and holds a stopped wheel" causality="input" variability="continuous">
       <Real unit="N.m" min="0" max="100000" start="0"/>
     </ScalarVariable>
-    <!-- 359 -->
+    <!-- 358 -->
     <ScalarVariable name="road.fr.height" valueReference="10122" description="Road height under the wheel, positive up" causality="input" variability="continuous">
       <Real unit="m" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 360 -->
+    <!-- 359 -->
     <ScalarVariable name="road.fr.heightRate" valueReference="10123" description="Rate of the road height (for tyre damping)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 361 -->
+    <!-- 360 -->
     <ScalarVariable name="road.fr.frictionScale" valueReference="10124" description="Friction scale at the wheel, 1 = nominal" causality="input" variability="continuous">
       <Real min="0" max="5" start="1"/>
     </ScalarVariable>
-    <!-- 362 -->
+    <!-- 361 -->
     <ScalarVariable name="susp.fr.damperScale" valueReference="10125" description="Semi-active damper scale (1 = passive)" causality="input" variability="continuous">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <!-- 363 -->
+    <!-- 362 -->
     <ScalarVariable name="susp.fr.activeForce" valueReference="10126" description="Active suspension force, positive pushes body up and wheel down" causality="input" variability="continuous">
       <Real unit="N" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- 364 -->
+    <!-- 363 -->
     <ScalarVariable name="wheel.rl.driveTorque" valueReference="10140" description="Drive torque, positive drives forward" causality="input" variability="continuous">
       <Real unit="N.m" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
-    <!-- 365 -->
+    <!-- 364 -->
     <ScalarVariable name="wheel.rl.brakeTorque" valueReference="10141" description="Brake torque capacity, opposes rotation and holds a stopped wheel" causality="input" variability="continuous">
       <Real unit="N.m" min="0" max="100000" start="0"/>
     </ScalarVariable>
-    <!-- 366 -->
+    <!-- 365 -->
     <ScalarVariable name="road.rl.height" valueReference="10142" description="Road height under the wheel, positive up" causality="input" variability="continuous">
       <Real unit="m" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 367 -->
+    <!-- 366 -->
     <ScalarVariable name="road.rl.heightRate" valueReference="10143" description="Rate of the road height (for tyre damping)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 368 -->
+    <!-- 367 -->
     <ScalarVariable name="road.rl.frictionScale" valueReference="10144" description="Friction scale at the wheel, 1 = nominal" causality="input" variability="continuous">
       <Real min="0" max="5" start="1"/>
     </ScalarVariable>
-    <!-- 369 -->
+    <!-- 368 -->
     <ScalarVariable name="susp.rl.damperScale" valueReference="10145" description="Semi-active damper scale (1 = passive)" causality="input" variability="continuous">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <!-- 370 -->
+    <!-- 369 -->
     <ScalarVariable name="susp.rl.activeForce" valueReference="10146" description="Active suspension force, positive pushes body up and wheel down" causality="input" variability="continuous">
       <Real unit="N" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- 371 -->
+    <!-- 370 -->
     <ScalarVariable name="wheel.rr.driveTorque" valueReference="10160" description="Drive torque, positive drives forward" causality="input" variability="continuous">
       <Real unit="N.m" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
-    <!-- 372 -->
+    <!-- 371 -->
     <ScalarVariable name="wheel.rr.brakeTorque" valueReference="10161" description="Brake torque capacity, opposes rotation and holds a stopped wheel" causality="input" variability="continuous">
       <Real unit="N.m" min="0" max="100000" start="0"/>
     </ScalarVariable>
-    <!-- 373 -->
+    <!-- 372 -->
     <ScalarVariable name="road.rr.height" valueReference="10162" description="Road height under the wheel, positive up" causality="input" variability="continuous">
       <Real unit="m" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <!-- 374 -->
+    <!-- 373 -->
     <ScalarVariable name="road.rr.heightRate" valueReference="10163" description="Rate of the road height (for tyre damping)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 375 -->
+    <!-- 374 -->
     <ScalarVariable name="road.rr.frictionScale" valueReference="10164" description="Friction scale at the wheel, 1 = nominal" causality="input" variability="continuous">
       <Real min="0" max="5" start="1"/>
     </ScalarVariable>
-    <!-- 376 -->
+    <!-- 375 -->
     <ScalarVariable name="susp.rr.damperScale" valueReference="10165" description="Semi-active damper scale (1 = passive)" causality="input" variability="continuous">
       <Real min="0" max="100" start="1"/>
     </ScalarVariable>
-    <!-- 377 -->
+    <!-- 376 -->
     <ScalarVariable name="susp.rr.activeForce" valueReference="10166" description="Active suspension force, positive pushes body up and wheel down" causality="input" variability="continuous">
       <Real unit="N" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- 378 -->
+    <!-- 377 -->
     <ScalarVariable name="tyre.fl.Fx" valueReference="21000" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 379 -->
+    <!-- 378 -->
     <ScalarVariable name="tyre.fl.Fy" valueReference="21001" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 380 -->
+    <!-- 379 -->
     <ScalarVariable name="tyre.fl.Fz" valueReference="21002" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 381 -->
+    <!-- 380 -->
     <ScalarVariable name="tyre.fl.Mz" valueReference="21003" description="Tyre aligning moment" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 382 -->
+    <!-- 381 -->
     <ScalarVariable name="tyre.fl.slipRatio" valueReference="21004" description="Lagged longitudinal slip ratio" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 383 -->
+    <!-- 382 -->
     <ScalarVariable name="tyre.fl.slipAngle" valueReference="21005" description="Lagged slip angle, positive gives positive Fy" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 384 -->
+    <!-- 383 -->
     <ScalarVariable name="tyre.fl.contactGap" valueReference="21006" description="Gap between tyre and road (0 in contact)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 385 -->
+    <!-- 384 -->
     <ScalarVariable name="tyre.fl.eta" valueReference="21007" description="Friction utilisation hypot(Fx, Fy)/(mu_peak Fz) (truck eq 2.17)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 386 -->
+    <!-- 385 -->
     <ScalarVariable name="tyre.fl.liftOff" valueReference="21008" description="Wheel lifted off the road (Fz = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 387 -->
+    <!-- 386 -->
     <ScalarVariable name="wheel.fl.omega" valueReference="21010" description="Wheel spin speed, positive rolling forward" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 388 -->
+    <!-- 387 -->
     <ScalarVariable name="steer.fl.angle" valueReference="21011" description="Road-wheel steer angle after Ackermann and compliance" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 389 -->
+    <!-- 388 -->
     <ScalarVariable name="susp.fl.travel" valueReference="21020" description="Suspension travel from static, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 390 -->
+    <!-- 389 -->
     <ScalarVariable name="susp.fl.springForce" valueReference="21021" description="Spring force incl. preload and stops, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 391 -->
+    <!-- 390 -->
     <ScalarVariable name="susp.fl.damperForce" valueReference="21022" description="Damper force, positive pushes the body up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 392 -->
+    <!-- 391 -->
     <ScalarVariable name="susp.fl.airPressure" valueReference="21023" description="Absolute air-spring pressure (0 without air spring)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- 393 -->
+    <!-- 392 -->
     <ScalarVariable name="wheel.fl.appliedDriveTorque" valueReference="21040" description="Drive torque the wheel sees: input plus built-in speed control" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 394 -->
+    <!-- 393 -->
     <ScalarVariable name="wheel.fl.appliedBrakeTorque" valueReference="21041" description="Brake torque capacity the wheel sees: input plus built-in speed control" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 395 -->
+    <!-- 394 -->
     <ScalarVariable name="susp.fl.jackingForce" valueReference="21024" description="Jacking force of the links on the body, F_y tan(gamma) (Hac eq 1), positive lifts" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 396 -->
+    <!-- 395 -->
     <ScalarVariable name="tyre.fr.Fx" valueReference="21100" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 397 -->
+    <!-- 396 -->
     <ScalarVariable name="tyre.fr.Fy" valueReference="21101" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 398 -->
+    <!-- 397 -->
     <ScalarVariable name="tyre.fr.Fz" valueReference="21102" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 399 -->
+    <!-- 398 -->
     <ScalarVariable name="tyre.fr.Mz" valueReference="21103" description="Tyre aligning moment" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 400 -->
+    <!-- 399 -->
     <ScalarVariable name="tyre.fr.slipRatio" valueReference="21104" description="Lagged longitudinal slip ratio" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 401 -->
+    <!-- 400 -->
     <ScalarVariable name="tyre.fr.slipAngle" valueReference="21105" description="Lagged slip angle, positive gives positive Fy" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 402 -->
+    <!-- 401 -->
     <ScalarVariable name="tyre.fr.contactGap" valueReference="21106" description="Gap between tyre and road (0 in contact)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 403 -->
+    <!-- 402 -->
     <ScalarVariable name="tyre.fr.eta" valueReference="21107" description="Friction utilisation hypot(Fx, Fy)/(mu_peak Fz) (truck eq 2.17)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 404 -->
+    <!-- 403 -->
     <ScalarVariable name="tyre.fr.liftOff" valueReference="21108" description="Wheel lifted off the road (Fz = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 405 -->
+    <!-- 404 -->
     <ScalarVariable name="wheel.fr.omega" valueReference="21110" description="Wheel spin speed, positive rolling forward" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 406 -->
+    <!-- 405 -->
     <ScalarVariable name="steer.fr.angle" valueReference="21111" description="Road-wheel steer angle after Ackermann and compliance" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 407 -->
+    <!-- 406 -->
     <ScalarVariable name="susp.fr.travel" valueReference="21120" description="Suspension travel from static, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 408 -->
+    <!-- 407 -->
     <ScalarVariable name="susp.fr.springForce" valueReference="21121" description="Spring force incl. preload and stops, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 409 -->
+    <!-- 408 -->
     <ScalarVariable name="susp.fr.damperForce" valueReference="21122" description="Damper force, positive pushes the body up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 410 -->
+    <!-- 409 -->
     <ScalarVariable name="susp.fr.airPressure" valueReference="21123" description="Absolute air-spring pressure (0 without air spring)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- 411 -->
+    <!-- 410 -->
     <ScalarVariable name="wheel.fr.appliedDriveTorque" valueReference="21140" description="Drive torque the wheel sees: input plus built-in speed control" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 412 -->
+    <!-- 411 -->
     <ScalarVariable name="wheel.fr.appliedBrakeTorque" valueReference="21141" description="Brake torque capacity the wheel sees: input plus built-in speed control" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 413 -->
+    <!-- 412 -->
     <ScalarVariable name="susp.fr.jackingForce" valueReference="21124" description="Jacking force of the links on the body, F_y tan(gamma) (Hac eq 1), positive lifts" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 414 -->
+    <!-- 413 -->
     <ScalarVariable name="tyre.rl.Fx" valueReference="21200" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 415 -->
+    <!-- 414 -->
     <ScalarVariable name="tyre.rl.Fy" valueReference="21201" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 416 -->
+    <!-- 415 -->
     <ScalarVariable name="tyre.rl.Fz" valueReference="21202" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 417 -->
+    <!-- 416 -->
     <ScalarVariable name="tyre.rl.Mz" valueReference="21203" description="Tyre aligning moment" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 418 -->
+    <!-- 417 -->
     <ScalarVariable name="tyre.rl.slipRatio" valueReference="21204" description="Lagged longitudinal slip ratio" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 419 -->
+    <!-- 418 -->
     <ScalarVariable name="tyre.rl.slipAngle" valueReference="21205" description="Lagged slip angle, positive gives positive Fy" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 420 -->
+    <!-- 419 -->
     <ScalarVariable name="tyre.rl.contactGap" valueReference="21206" description="Gap between tyre and road (0 in contact)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 421 -->
+    <!-- 420 -->
     <ScalarVariable name="tyre.rl.eta" valueReference="21207" description="Friction utilisation hypot(Fx, Fy)/(mu_peak Fz) (truck eq 2.17)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 422 -->
+    <!-- 421 -->
     <ScalarVariable name="tyre.rl.liftOff" valueReference="21208" description="Wheel lifted off the road (Fz = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 423 -->
+    <!-- 422 -->
     <ScalarVariable name="wheel.rl.omega" valueReference="21210" description="Wheel spin speed, positive rolling forward" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 424 -->
+    <!-- 423 -->
     <ScalarVariable name="steer.rl.angle" valueReference="21211" description="Road-wheel steer angle after Ackermann and compliance" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 425 -->
+    <!-- 424 -->
     <ScalarVariable name="susp.rl.travel" valueReference="21220" description="Suspension travel from static, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 426 -->
+    <!-- 425 -->
     <ScalarVariable name="susp.rl.springForce" valueReference="21221" description="Spring force incl. preload and stops, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 427 -->
+    <!-- 426 -->
     <ScalarVariable name="susp.rl.damperForce" valueReference="21222" description="Damper force, positive pushes the body up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 428 -->
+    <!-- 427 -->
     <ScalarVariable name="susp.rl.airPressure" valueReference="21223" description="Absolute air-spring pressure (0 without air spring)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- 429 -->
+    <!-- 428 -->
     <ScalarVariable name="wheel.rl.appliedDriveTorque" valueReference="21240" description="Drive torque the wheel sees: input plus built-in speed control" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 430 -->
+    <!-- 429 -->
     <ScalarVariable name="wheel.rl.appliedBrakeTorque" valueReference="21241" description="Brake torque capacity the wheel sees: input plus built-in speed control" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 431 -->
+    <!-- 430 -->
     <ScalarVariable name="susp.rl.jackingForce" valueReference="21224" description="Jacking force of the links on the body, F_y tan(gamma) (Hac eq 1), positive lifts" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 432 -->
+    <!-- 431 -->
     <ScalarVariable name="tyre.rr.Fx" valueReference="21300" description="Tyre longitudinal force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 433 -->
+    <!-- 432 -->
     <ScalarVariable name="tyre.rr.Fy" valueReference="21301" description="Tyre lateral force (wheel axes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 434 -->
+    <!-- 433 -->
     <ScalarVariable name="tyre.rr.Fz" valueReference="21302" description="Tyre vertical load" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 435 -->
+    <!-- 434 -->
     <ScalarVariable name="tyre.rr.Mz" valueReference="21303" description="Tyre aligning moment" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 436 -->
+    <!-- 435 -->
     <ScalarVariable name="tyre.rr.slipRatio" valueReference="21304" description="Lagged longitudinal slip ratio" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 437 -->
+    <!-- 436 -->
     <ScalarVariable name="tyre.rr.slipAngle" valueReference="21305" description="Lagged slip angle, positive gives positive Fy" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 438 -->
+    <!-- 437 -->
     <ScalarVariable name="tyre.rr.contactGap" valueReference="21306" description="Gap between tyre and road (0 in contact)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 439 -->
+    <!-- 438 -->
     <ScalarVariable name="tyre.rr.eta" valueReference="21307" description="Friction utilisation hypot(Fx, Fy)/(mu_peak Fz) (truck eq 2.17)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 440 -->
+    <!-- 439 -->
     <ScalarVariable name="tyre.rr.liftOff" valueReference="21308" description="Wheel lifted off the road (Fz = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 441 -->
+    <!-- 440 -->
     <ScalarVariable name="wheel.rr.omega" valueReference="21310" description="Wheel spin speed, positive rolling forward" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 442 -->
+    <!-- 441 -->
     <ScalarVariable name="steer.rr.angle" valueReference="21311" description="Road-wheel steer angle after Ackermann and compliance" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 443 -->
+    <!-- 442 -->
     <ScalarVariable name="susp.rr.travel" valueReference="21320" description="Suspension travel from static, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 444 -->
+    <!-- 443 -->
     <ScalarVariable name="susp.rr.springForce" valueReference="21321" description="Spring force incl. preload and stops, compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 445 -->
+    <!-- 444 -->
     <ScalarVariable name="susp.rr.damperForce" valueReference="21322" description="Damper force, positive pushes the body up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 446 -->
+    <!-- 445 -->
     <ScalarVariable name="susp.rr.airPressure" valueReference="21323" description="Absolute air-spring pressure (0 without air spring)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- 447 -->
+    <!-- 446 -->
     <ScalarVariable name="wheel.rr.appliedDriveTorque" valueReference="21340" description="Drive torque the wheel sees: input plus built-in speed control" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 448 -->
+    <!-- 447 -->
     <ScalarVariable name="wheel.rr.appliedBrakeTorque" valueReference="21341" description="Brake torque capacity the wheel sees: input plus built-in speed control" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 449 -->
+    <!-- 448 -->
     <ScalarVariable name="susp.rr.jackingForce" valueReference="21324" description="Jacking force of the links on the body, F_y tan(gamma) (Hac eq 1), positive lifts" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 450 -->
+    <!-- 449 -->
     <ScalarVariable name="vehicle.preset" valueReference="50" description="Vehicle preset the parameters start from (overridden by vehicle.file keys and single parameters)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="VehiclePreset" start="1"/>
     </ScalarVariable>
-    <!-- 451 -->
+    <!-- 450 -->
     <ScalarVariable name="vehicle.file" valueReference="51" description="Vehicle file (JSON, keys are parameter names), absolute or relative to the FMU resources, e.g. vehicles/truck.json; empty = none" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- 452 -->
+    <!-- 451 -->
     <ScalarVariable name="vehicle.estimateInertia" valueReference="52" description="Estimate CG height (0.39 roof height, Allen Fig 8) and body inertias (Allen eq 18) from wheelbase, track, roof height and mass" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 453 -->
+    <!-- 452 -->
     <ScalarVariable name="vehicle.roofHeight" valueReference="53" description="Roof height above ground, input of the inertia estimate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.3" max="6" start="1.41"/>
     </ScalarVariable>
-    <!-- 454 -->
+    <!-- 453 -->
     <ScalarVariable name="tyre.front.tirFile" valueReference="54" description="Tyre property file (.tir, MF 5.2/6.1/6.2) of this axle, absolute or relative to the FMU resources, e.g. tyres/passengerCar_mf52.tir; selects the mf61 law; empty = none" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- 455 -->
+    <!-- 454 -->
     <ScalarVariable name="tyre.rear.tirFile" valueReference="55" description="Tyre property file (.tir, MF 5.2/6.1/6.2) of this axle, absolute or relative to the FMU resources, e.g. tyres/passengerCar_mf52.tir; selects the mf61 law; empty = none" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- 456 -->
+    <!-- 455 -->
     <ScalarVariable name="vehicle.sprungMass" valueReference="5000" description="Sprung mass: total less the unsprung masses" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- 457 -->
+    <!-- 456 -->
     <ScalarVariable name="vehicle.frontWeightShare" valueReference="5001" description="Front axle load over the total weight" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 458 -->
+    <!-- 457 -->
     <ScalarVariable name="vehicle.staticStabilityFactor" valueReference="5002" description="Static stability factor T/(2 H_cg), mean track (Allen eq 14)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 459 -->
+    <!-- 458 -->
     <ScalarVariable name="vehicle.cgToContact" valueReference="5003" description="Distance e from the CG to the tyre contact line, hypot(H_cg, T/2)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 460 -->
+    <!-- 459 -->
     <ScalarVariable name="vehicle.rollDivergenceTime" valueReference="5004" description="Roll divergence time constant sqrt(I&apos;_x/(sqrt(2) m g e)) (Allen eq 13)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 461 -->
+    <!-- 460 -->
     <ScalarVariable name="vehicle.understeerGradient" valueReference="5005" description="Understeer gradient from the axle cornering stiffnesses and steer compliance (Allen eqs 9-10)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
-    <!-- 462 -->
+    <!-- 461 -->
     <ScalarVariable name="vehicle.characteristicSpeed" valueReference="5006" description="sqrt(L/|K|): characteristic speed (understeer) or critical speed (oversteer); 0 = neutral" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- 463 -->
+    <!-- 462 -->
     <ScalarVariable name="vehicle.rollGradient" valueReference="5007" description="Steady-state body roll per lateral acceleration, roll axis with tyre compliance" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m" displayUnit="deg/g"/>
     </ScalarVariable>
-    <!-- 464 -->
+    <!-- 463 -->
     <ScalarVariable name="vehicle.frontRollStiffnessShare" valueReference="5008" description="Front share of the suspension roll stiffness" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 465 -->
+    <!-- 464 -->
     <ScalarVariable name="vehicle.IxxTotal" valueReference="5009" description="Roll inertia of the whole vehicle about its CG" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- 466 -->
+    <!-- 465 -->
     <ScalarVariable name="vehicle.IyyTotal" valueReference="5010" description="Pitch inertia of the whole vehicle about its CG" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- 467 -->
+    <!-- 466 -->
     <ScalarVariable name="vehicle.IzzTotal" valueReference="5011" description="Yaw inertia of the whole vehicle about its CG" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- 468 -->
+    <!-- 467 -->
     <ScalarVariable name="tyre.fl.FzStatic" valueReference="5040" description="Static tyre load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 469 -->
+    <!-- 468 -->
     <ScalarVariable name="tyre.fr.FzStatic" valueReference="5041" description="Static tyre load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 470 -->
+    <!-- 469 -->
     <ScalarVariable name="tyre.rl.FzStatic" valueReference="5042" description="Static tyre load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 471 -->
+    <!-- 470 -->
     <ScalarVariable name="tyre.rr.FzStatic" valueReference="5043" description="Static tyre load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 472 -->
+    <!-- 471 -->
     <ScalarVariable name="axle.front.staticLoad" valueReference="5020" description="Static axle load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 473 -->
+    <!-- 472 -->
     <ScalarVariable name="axle.front.corneringStiffness" valueReference="5021" description="Axle cornering stiffness, tyre law linearised at the static load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
-    <!-- 474 -->
+    <!-- 473 -->
     <ScalarVariable name="axle.front.rollStiffness" valueReference="5022" description="Suspension roll stiffness (springs and anti-roll bar)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <!-- 475 -->
+    <!-- 474 -->
     <ScalarVariable name="axle.front.rideFrequency" valueReference="5023" description="Body bounce natural frequency, spring and tyre in series" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 476 -->
+    <!-- 475 -->
     <ScalarVariable name="axle.front.rideDamping" valueReference="5024" description="Damping ratio of the body bounce mode" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 477 -->
+    <!-- 476 -->
     <ScalarVariable name="axle.rear.staticLoad" valueReference="5030" description="Static axle load at rest" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 478 -->
+    <!-- 477 -->
     <ScalarVariable name="axle.rear.corneringStiffness" valueReference="5031" description="Axle cornering stiffness, tyre law linearised at the static load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
-    <!-- 479 -->
+    <!-- 478 -->
     <ScalarVariable name="axle.rear.rollStiffness" valueReference="5032" description="Suspension roll stiffness (springs and anti-roll bar)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <!-- 480 -->
+    <!-- 479 -->
     <ScalarVariable name="axle.rear.rideFrequency" valueReference="5033" description="Body bounce natural frequency, spring and tyre in series" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 481 -->
+    <!-- 480 -->
     <ScalarVariable name="axle.rear.rideDamping" valueReference="5034" description="Damping ratio of the body bounce mode" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="63"/>
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
@@ -2142,7 +2139,7 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
-      <Unknown index="92"/>
+      <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
@@ -2176,7 +2173,7 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
-      <Unknown index="129"/>
+      <Unknown index="377"/>
       <Unknown index="378"/>
       <Unknown index="379"/>
       <Unknown index="380"/>
@@ -2248,10 +2245,10 @@
       <Unknown index="446"/>
       <Unknown index="447"/>
       <Unknown index="448"/>
-      <Unknown index="449"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="46"/>
+      <Unknown index="45"/>
+      <Unknown index="63"/>
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
@@ -2317,7 +2314,7 @@
       <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
-      <Unknown index="129"/>
+      <Unknown index="377"/>
       <Unknown index="378"/>
       <Unknown index="379"/>
       <Unknown index="380"/>
@@ -2389,7 +2386,7 @@
       <Unknown index="446"/>
       <Unknown index="447"/>
       <Unknown index="448"/>
-      <Unknown index="449"/>
+      <Unknown index="455"/>
       <Unknown index="456"/>
       <Unknown index="457"/>
       <Unknown index="458"/>
@@ -2415,7 +2412,6 @@
       <Unknown index="478"/>
       <Unknown index="479"/>
       <Unknown index="480"/>
-      <Unknown index="481"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,7 +8,7 @@
 //!
 //! | range | group |
 //! | --- | --- |
-//! | 0 | time |
+//! | 0 | free: the FMU declares no `time` variable (FMI 2.0 leaves the independent variable out; FMI Library 2.1-2.4, inside libcosim, reports a false "Start attribute is required" error for one) |
 //! | 1-99 | vehicle (50-59: preset, vehicle file, inertia estimate; `preset_glue`) |
 //! | 100-199 | body inertia |
 //! | 200-299 | steering |
@@ -876,7 +876,6 @@ macro_rules! corner_params {
 #[rustfmt::skip]
 fn build() -> Vec<Variable<M>> {
     let mut t = vec![
-        real(0, "time", Causality::Independent, Variability::Continuous, None, "s", (None, None), "Simulation time", |m| m.sim.time(), None),
         // Vehicle.
         p!(1, "vehicle.mass", "kg", 1.0, 1e6, "Total mass including unsprung masses", vehicle.mass),
         p!(2, "vehicle.cgToFront", "m", 0.0, 20.0, "Distance of the total CG behind the front axle (a)", vehicle.cg_to_front),

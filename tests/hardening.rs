@@ -196,11 +196,11 @@ fn twenty_thousand_steps_of_1e_13_keep_the_importer_time_and_the_model_time_equa
     for k in 0..20_000 {
         assert_eq!(f.step(t, h), fmi2OK, "step {k}: {}", f.errors());
         t += h;
-        assert_eq!(f.real("time").to_bits(), t.to_bits(), "step {k}");
+        assert_eq!(f.last_successful_time().to_bits(), t.to_bits(), "step {k}");
     }
     // And then an ordinary step continues on the internal grid.
     assert_eq!(f.step(t, 1e-3), fmi2OK);
-    assert_eq!(f.real("time"), t + 1e-3);
+    assert_eq!(f.last_successful_time(), t + 1e-3);
 }
 
 // ---- FMU state ----

@@ -139,6 +139,20 @@ impl Fmu {
         unsafe { api::fmi2DoStep::<Chassis>(self.c, t, h, fmi2True) }
     }
 
+    /// The instance's time as an importer reads it (the FMU declares no `time` variable).
+    pub fn last_successful_time(&self) -> f64 {
+        let mut t = f64::NAN;
+        let s = unsafe {
+            api::fmi2GetRealStatus::<Chassis>(
+                self.c,
+                fmi2StatusKind::fmi2LastSuccessfulTime,
+                &mut t,
+            )
+        };
+        assert_eq!(s, fmi2OK, "fmi2GetRealStatus(fmi2LastSuccessfulTime)");
+        t
+    }
+
     /// All error messages logged so far, one string.
     pub fn errors(&self) -> String {
         self.log

@@ -222,7 +222,7 @@ def test_rollover_past_the_roll_limit_is_discarded_at_the_last_good_time(unzippe
     assert status == fmi2Discard
     last = s.getRealStatus(fmi2LastSuccessfulTime)
     assert 1.0 < last < 10.0
-    assert last == pytest.approx(s.getReal([vr["time"]])[0])
+    assert k * h <= last <= (k + 1) * h   # within the step that was discarded
     assert s.getBooleanStatus(fmi2Terminated) == fmi2True
     roll, ay = s.getReal([vr["body.roll"], vr["body.ay"]])
     assert abs(roll) <= 0.8 and np.isfinite(ay)
