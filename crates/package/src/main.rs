@@ -3,11 +3,15 @@
 //! 1. Generates `modelDescription.xml` and the variable reference from the variable table
 //!    (the only place a variable is declared) and writes them to `modelDescription/` and
 //!    `docs/variables.md`, so a stale committed copy shows in `git diff` and in the tests.
-//! 2. Zips the FMU: `modelDescription.xml`, `binaries/linux64/Chassis.so`, `resources/`
-//!    (vehicle data files) and `documentation/index.html`.
+//! 2. Zips the FMU: `modelDescription.xml`, one shared library per platform
+//!    (`binaries/linux64/Chassis.so`, `binaries/win64/Chassis.dll`), `resources/` (vehicle
+//!    data files) and `documentation/index.html`.
 //!
-//! Usage: `package-fmu [--lib PATH] [--out PATH] [--no-write-sources]`
-//! (defaults: the release `libchassis.so` of this workspace, `fmu/Chassis.fmu`).
+//! Usage: `package-fmu [--binary PLATFORM=PATH]... [--lib PATH] [--out PATH] [--no-write-sources]`
+//! with PLATFORM one of the FMI 2.0 folder names `linux64`, `win64`, `darwin64`; `--lib PATH`
+//! is `--binary linux64=PATH` (defaults: the release `libchassis.so` of this workspace as
+//! linux64 only, `fmu/Chassis.fmu`). tools/build-fmu gives the glibc-2.28 Linux build and the
+//! Windows build.
 
 use std::fs;
 use std::io::Write;
@@ -17,8 +21,12 @@ use zip::write::SimpleFileOptions;
 
 const MODEL_IDENTIFIER: &str = "Chassis";
 
+/// The FMI 2.0 platform folders this packager knows, with their shared-library suffix.
+const PLATFORMS: [(&str, &str); 3] = [("linux64", "so"), ("win64", "dll"), ("darwin64", "dylib")];
+
 struct Options {
-    lib: PathBuf,
+    /// (platform folder, shared library), in the order given.
+    binaries: Vec<(String, PathBuf)>,
     out: PathBuf,
     write_sources: bool,
 }
@@ -34,22 +42,47 @@ fn parse_args() -> Result<Options, String> {
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
     let mut opts = Options {
-        lib: target.join("release").join("libchassis.so"),
+        binaries: Vec::new(),
         out: root.join("fmu").join(format!("{MODEL_IDENTIFIER}.fmu")),
         write_sources: true,
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
-            "--lib" => opts.lib = args.next().ok_or("--lib needs a path")?.into(),
+            "--lib" => opts
+                .binaries
+                .push(("linux64".into(), args.next().ok_or("--lib needs a path")?.into())),
+            "--binary" => {
+                let spec = args.next().ok_or("--binary needs PLATFORM=PATH")?;
+                let (platform, path) = spec
+                    .split_once('=')
+                    .ok_or_else(|| format!("--binary {spec}: expected PLATFORM=PATH"))?;
+                if !PLATFORMS.iter().any(|(p, _)| *p == platform) {
+                    let known: Vec<&str> = PLATFORMS.iter().map(|(p, _)| *p).collect();
+                    return Err(format!(
+                        "--binary {spec}: unknown platform '{platform}' (allowed: {})",
+                        known.join(", ")
+                    ));
+                }
+                if opts.binaries.iter().any(|(p, _)| p == platform) {
+                    return Err(format!("--binary {spec}: {platform} given twice"));
+                }
+                opts.binaries.push((platform.into(), path.into()));
+            }
             "--out" => opts.out = args.next().ok_or("--out needs a path")?.into(),
             "--no-write-sources" => opts.write_sources = false,
             other => {
                 return Err(format!(
-                "unknown argument '{other}' (allowed: --lib PATH, --out PATH, --no-write-sources)"
+                "unknown argument '{other}' (allowed: --binary PLATFORM=PATH, --lib PATH, --out PATH, --no-write-sources)"
             ))
             }
         }
+    }
+    if opts.binaries.is_empty() {
+        opts.binaries.push((
+            "linux64".into(),
+            target.join("release").join("libchassis.so"),
+        ));
     }
     Ok(opts)
 }
@@ -108,9 +141,21 @@ fn run(opts: &Options) -> Result<(), String> {
         fs::create_dir_all(root.join("docs")).map_err(|e| e.to_string())?;
         fs::write(root.join("docs").join("variables.md"), &reference).map_err(|e| e.to_string())?;
     }
-    let lib = fs::read(&opts.lib).map_err(|e| {
-        format!("cannot read the shared library {}: {e} (build it first: cargo build --release -p chassis)", opts.lib.display())
-    })?;
+    let mut libs = Vec::new();
+    for (platform, path) in &opts.binaries {
+        let bytes = fs::read(path).map_err(|e| {
+            format!("cannot read the {platform} shared library {}: {e} (build it first: tools/build-fmu)", path.display())
+        })?;
+        let suffix = PLATFORMS
+            .iter()
+            .find(|(p, _)| p == platform)
+            .map(|(_, s)| *s)
+            .expect("platforms are checked when parsed");
+        libs.push((
+            format!("binaries/{platform}/{MODEL_IDENTIFIER}.{suffix}"),
+            bytes,
+        ));
+    }
     if let Some(parent) = opts.out.parent() {
         fs::create_dir_all(parent).map_err(|e| e.to_string())?;
     }
@@ -124,11 +169,9 @@ fn run(opts: &Options) -> Result<(), String> {
         zip.write_all(bytes).map_err(|e| e.to_string())
     };
     add("modelDescription.xml", xml.as_bytes(), 0o644)?;
-    add(
-        &format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
-        &lib,
-        0o755,
-    )?;
+    for (name, bytes) in &libs {
+        add(name, bytes, 0o755)?;
+    }
     add(
         "documentation/index.html",
         documentation_html(&reference).as_bytes(),
@@ -148,8 +191,13 @@ fn run(opts: &Options) -> Result<(), String> {
     }
     zip.finish().map_err(|e| e.to_string())?;
     println!(
-        "wrote {} ({} resource files, {} variables)",
+        "wrote {} ({}; {} resource files, {} variables)",
         opts.out.display(),
+        opts.binaries
+            .iter()
+            .map(|(p, _)| p.as_str())
+            .collect::<Vec<_>>()
+            .join(", "),
         n_resources,
         chassis::variable_count()
     );
