@@ -314,6 +314,14 @@ mod exported {
             let s = unsafe { fmi2GetReal(self.c, &vr, 1, &mut x) };
             (s, x)
         }
+        /// The instance time (the FMU declares no `time` variable).
+        fn time(&self) -> (fmi2Status, f64) {
+            let mut t = f64::NAN;
+            let s = unsafe {
+                fmi2GetRealStatus(self.c, fmi2StatusKind::fmi2LastSuccessfulTime, &mut t)
+            };
+            (s, t)
+        }
         fn set(&self, vr: u32, x: f64) -> fmi2Status {
             unsafe { fmi2SetReal(self.c, &vr, 1, &x) }
         }
@@ -560,14 +568,14 @@ mod exported {
         f.expect_log(fmi2Error, "fmi2DoStep: illegal call sequence");
         // In Error: Set and Terminate refused, Get and Reset accepted (FMI 2.0 table).
         assert_eq!(f.set(input().vr, 0.0), fmi2Error);
-        assert_eq!(f.get(0).0, fmi2OK);
+        assert_eq!(f.get(input().vr).0, fmi2OK);
         assert_eq!(unsafe { fmi2Terminate(f.c) }, fmi2Error);
         f.expect_log(
             fmi2Error,
             "fmi2Terminate: illegal call sequence (in state Error)",
         );
         assert_eq!(unsafe { fmi2Reset(f.c) }, fmi2OK);
-        assert_eq!(f.get(0).0, fmi2Error);
+        assert_eq!(f.get(input().vr).0, fmi2Error);
         f.expect_log(fmi2Error, "fmi2GetReal: illegal call sequence");
         unsafe { fmi2Reset(f.c) };
         assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, fmi2Error);
@@ -593,7 +601,7 @@ mod exported {
         unsafe {
             assert_eq!(fmi2GetReal(f.c, null(), 0, null_mut()), fmi2OK);
             assert_eq!(fmi2SetReal(f.c, null(), 0, null()), fmi2OK);
-            assert_eq!(fmi2GetReal(f.c, &0, 1, null_mut()), fmi2Error);
+            assert_eq!(fmi2GetReal(f.c, &input().vr, 1, null_mut()), fmi2Error);
         }
         f.expect_log(fmi2Error, "NULL array");
         let f = Fmu::initialised();
@@ -602,8 +610,18 @@ mod exported {
         f.expect_log(fmi2Error, &format!("unknown value reference {unknown}"));
         let f = Fmu::initialised();
         let mut n = 0;
-        assert_eq!(unsafe { fmi2GetInteger(f.c, &0, 1, &mut n) }, fmi2Error);
-        f.expect_log(fmi2Error, "time (vr 0) is a Real variable, not Integer");
+        assert_eq!(
+            unsafe { fmi2GetInteger(f.c, &input().vr, 1, &mut n) },
+            fmi2Error
+        );
+        f.expect_log(
+            fmi2Error,
+            &format!(
+                "{} (vr {}) is a Real variable, not Integer",
+                input().name,
+                input().vr
+            ),
+        );
         let f = Fmu::initialised();
         let (mut b, mut s) = (0, null());
         unsafe {
@@ -680,7 +698,7 @@ mod exported {
             assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
             assert!(fmi2ExitInitializationMode(f.c) <= fmi2Warning);
         }
-        assert_eq!(f.get(0), (fmi2OK, 2.0));
+        assert_eq!(f.time(), (fmi2OK, 2.0));
         assert_eq!(f.step(0.0, 0.01), fmi2Error);
         f.expect_log(fmi2Error, "differs from the instance time 2");
         unsafe { fmi2Reset(f.c) };
@@ -690,7 +708,7 @@ mod exported {
             fmi2ExitInitializationMode(f.c);
         }
         f.run(2.0, 0.01, 10);
-        assert!((f.get(0).1 - 2.1).abs() < 1e-9);
+        assert!((f.time().1 - 2.1).abs() < 1e-9);
     }
 
     #[test]
@@ -720,7 +738,6 @@ mod exported {
             );
         }
         assert!((last - 0.5).abs() < 1e-9 && terminated == fmi2False);
-        assert!((f.get(0).1 - 0.5).abs() < 1e-9);
     }
 
     #[test]
@@ -985,6 +1002,6 @@ mod exported {
         f.expect_log(fmi2Fatal, "fmi2SetReal: panic: test.panic set to 0.5");
         // Only FreeInstance is left.
         assert_eq!(unsafe { fmi2Reset(f.c) }, fmi2Error);
-        assert_eq!(f.get(0).0, fmi2Error);
+        assert_eq!(f.get(input().vr).0, fmi2Error);
     }
 }

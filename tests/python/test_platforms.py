@@ -81,6 +81,15 @@ def test_fmu_holds_both_binaries_and_validates(unpacked):
     assert "pei-x86-64" in objdump("-f", unpacked / WINDOWS)
 
 
+def test_every_fmu_the_project_builds_has_both_binaries():
+    """tools/build-fmu packages Trivial.fmu like Chassis.fmu, with the Linux and the Windows binary."""
+    trivial = ROOT / "fmu" / "Trivial.fmu"
+    assert trivial.exists(), "tools/build-fmu writes fmu/Trivial.fmu"
+    with zipfile.ZipFile(trivial) as z:
+        assert {"binaries/linux64/Trivial.so", "binaries/win64/Trivial.dll"} <= set(z.namelist())
+    assert validate_fmu(str(trivial)) == []
+
+
 def test_linux_binary_needs_nothing_past_the_glibc_floor(unpacked):
     floor = glibc_floor()
     versions = {tuple(map(int, v.split(".")))
