@@ -9,7 +9,7 @@
 //!
 //! | range | group | file |
 //! | --- | --- | --- |
-//! | 0 | time | `mod.rs` |
+//! | 0 | free: the FMU declares no `time` variable (FMI 2.0 leaves the independent variable out; FMI Library 2.1-2.4, inside libcosim, reports a false "Start attribute is required" error for one) | |
 //! | 1-99 | vehicle (50-59: preset, vehicle file, inertia estimate, `.tir` files) | `whole_vehicle.rs`, `setup.rs` |
 //! | 100-199 | body inertia | `whole_vehicle.rs` |
 //! | 200-299 | steering | `whole_vehicle.rs` |
@@ -297,18 +297,7 @@ mod whole_vehicle;
 
 /// The table (each FMU instance builds its own copy; see `fmi2::model::Model::variables`).
 pub fn variables() -> Vec<Variable<M>> {
-    let mut t = vec![real(
-        0,
-        "time",
-        Causality::Independent,
-        Variability::Continuous,
-        None,
-        "s",
-        (None, None),
-        "Simulation time",
-        |m| m.sim.time(),
-        None,
-    )];
+    let mut t = Vec::new();
     // In the order of the model description before the table was split by subsystem (the
     // order of the XML, and of the columns of the toolkit's results).
     t.extend(whole_vehicle::rows());

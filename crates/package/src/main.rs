@@ -59,7 +59,8 @@ fn run() -> Result<(), (Error, u8)> {
         )
         .map_err(io)?;
         // Before `resources/` is zipped, so the FMU carries them.
-        fmu_package::write_vehicle_files(&root.join("resources").join("vehicles")).map_err(Error)?;
+        fmu_package::write_vehicle_files(&root.join("resources").join("vehicles"))
+            .map_err(|e| fail(Error(e)))?;
     }
     if args.has(GENERATE_ONLY) {
         return Ok(());
