@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{a062c65c-12d5-99e6-793c-99967b8b11d1}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="Chassis" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{28333739-ebe2-e88c-2e39-b5e3ac9ac21d}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="Chassis" completedIntegratorStepNotNeeded="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="Chassis" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -26,6 +27,10 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
     </Unit>
     <Unit name="1/rad">
       <BaseUnit rad="-1"/>
@@ -2111,145 +2116,507 @@
     <ScalarVariable name="axle.rear.rideDamping" valueReference="5034" description="Damping ratio of the body bounce mode" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
+    <!-- 482 -->
+    <ScalarVariable name="state.body.x" valueReference="30000" description="Sprung-mass CG position x, earth axes" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 483 -->
+    <ScalarVariable name="state.body.y" valueReference="30001" description="Sprung-mass CG position y, earth axes" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 484 -->
+    <ScalarVariable name="state.body.z" valueReference="30002" description="Sprung-mass CG height, earth axes" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 485 -->
+    <ScalarVariable name="state.body.roll" valueReference="30003" description="Body roll angle (z-y-x Euler), positive right side down" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 486 -->
+    <ScalarVariable name="state.body.pitch" valueReference="30004" description="Body pitch angle, positive nose down" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 487 -->
+    <ScalarVariable name="state.body.yaw" valueReference="30005" description="Body yaw angle (heading), positive left" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 488 -->
+    <ScalarVariable name="state.body.u" valueReference="30006" description="Body-axis forward velocity of the sprung CG" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- 489 -->
+    <ScalarVariable name="state.body.v" valueReference="30007" description="Body-axis lateral velocity of the sprung CG, positive left" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- 490 -->
+    <ScalarVariable name="state.body.w" valueReference="30008" description="Body-axis vertical velocity of the sprung CG, positive up" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- 491 -->
+    <ScalarVariable name="state.body.p" valueReference="30009" description="Body-axis roll rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 492 -->
+    <ScalarVariable name="state.body.q" valueReference="30010" description="Body-axis pitch rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 493 -->
+    <ScalarVariable name="state.body.r" valueReference="30011" description="Body-axis yaw rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 494 -->
+    <ScalarVariable name="state.fl.unsprung" valueReference="30012" description="Unsprung slot fl: wheel-centre height (m), or the solid axle&apos;s centre height (m)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 495 -->
+    <ScalarVariable name="state.fr.unsprung" valueReference="30013" description="Unsprung slot fr: wheel-centre height (m), or the solid axle&apos;s roll angle (rad)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 496 -->
+    <ScalarVariable name="state.rl.unsprung" valueReference="30014" description="Unsprung slot rl: wheel-centre height (m), or the solid axle&apos;s centre height (m)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 497 -->
+    <ScalarVariable name="state.rr.unsprung" valueReference="30015" description="Unsprung slot rr: wheel-centre height (m), or the solid axle&apos;s roll angle (rad)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 498 -->
+    <ScalarVariable name="state.fl.unsprungRate" valueReference="30016" description="Rate of state.fl.unsprung (m/s)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 499 -->
+    <ScalarVariable name="state.fr.unsprungRate" valueReference="30017" description="Rate of state.fr.unsprung (m/s, or rad/s for a solid axle)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 500 -->
+    <ScalarVariable name="state.rl.unsprungRate" valueReference="30018" description="Rate of state.rl.unsprung (m/s)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 501 -->
+    <ScalarVariable name="state.rr.unsprungRate" valueReference="30019" description="Rate of state.rr.unsprung (m/s, or rad/s for a solid axle)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 502 -->
+    <ScalarVariable name="state.fl.omega" valueReference="30020" description="Wheel spin speed fl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 503 -->
+    <ScalarVariable name="state.fr.omega" valueReference="30021" description="Wheel spin speed fr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 504 -->
+    <ScalarVariable name="state.rl.omega" valueReference="30022" description="Wheel spin speed rl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 505 -->
+    <ScalarVariable name="state.rr.omega" valueReference="30023" description="Wheel spin speed rr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 506 -->
+    <ScalarVariable name="state.fl.slipRatio" valueReference="30024" description="Lagged (transient) slip ratio fl" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 507 -->
+    <ScalarVariable name="state.fr.slipRatio" valueReference="30025" description="Lagged (transient) slip ratio fr" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 508 -->
+    <ScalarVariable name="state.rl.slipRatio" valueReference="30026" description="Lagged (transient) slip ratio rl" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 509 -->
+    <ScalarVariable name="state.rr.slipRatio" valueReference="30027" description="Lagged (transient) slip ratio rr" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 510 -->
+    <ScalarVariable name="state.fl.tanSlipAngle" valueReference="30028" description="Lagged tangent of the slip angle fl" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 511 -->
+    <ScalarVariable name="state.fr.tanSlipAngle" valueReference="30029" description="Lagged tangent of the slip angle fr" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 512 -->
+    <ScalarVariable name="state.rl.tanSlipAngle" valueReference="30030" description="Lagged tangent of the slip angle rl" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 513 -->
+    <ScalarVariable name="state.rr.tanSlipAngle" valueReference="30031" description="Lagged tangent of the slip angle rr" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 514 -->
+    <ScalarVariable name="state.fl.airDisplacement" valueReference="30032" description="Air-spring pipe air displacement fl (truck eq 2.6)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 515 -->
+    <ScalarVariable name="state.fr.airDisplacement" valueReference="30033" description="Air-spring pipe air displacement fr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 516 -->
+    <ScalarVariable name="state.rl.airDisplacement" valueReference="30034" description="Air-spring pipe air displacement rl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 517 -->
+    <ScalarVariable name="state.rr.airDisplacement" valueReference="30035" description="Air-spring pipe air displacement rr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 518 -->
+    <ScalarVariable name="state.fl.airRate" valueReference="30036" description="Air-spring pipe air velocity fl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- 519 -->
+    <ScalarVariable name="state.fr.airRate" valueReference="30037" description="Air-spring pipe air velocity fr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- 520 -->
+    <ScalarVariable name="state.rl.airRate" valueReference="30038" description="Air-spring pipe air velocity rl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- 521 -->
+    <ScalarVariable name="state.rr.airRate" valueReference="30039" description="Air-spring pipe air velocity rr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- 522 -->
+    <ScalarVariable name="der(state.body.x)" valueReference="30100" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="482"/>
+    </ScalarVariable>
+    <!-- 523 -->
+    <ScalarVariable name="der(state.body.y)" valueReference="30101" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="483"/>
+    </ScalarVariable>
+    <!-- 524 -->
+    <ScalarVariable name="der(state.body.z)" valueReference="30102" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="484"/>
+    </ScalarVariable>
+    <!-- 525 -->
+    <ScalarVariable name="der(state.body.roll)" valueReference="30103" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="485"/>
+    </ScalarVariable>
+    <!-- 526 -->
+    <ScalarVariable name="der(state.body.pitch)" valueReference="30104" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="486"/>
+    </ScalarVariable>
+    <!-- 527 -->
+    <ScalarVariable name="der(state.body.yaw)" valueReference="30105" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="487"/>
+    </ScalarVariable>
+    <!-- 528 -->
+    <ScalarVariable name="der(state.body.u)" valueReference="30106" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="488"/>
+    </ScalarVariable>
+    <!-- 529 -->
+    <ScalarVariable name="der(state.body.v)" valueReference="30107" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="489"/>
+    </ScalarVariable>
+    <!-- 530 -->
+    <ScalarVariable name="der(state.body.w)" valueReference="30108" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="490"/>
+    </ScalarVariable>
+    <!-- 531 -->
+    <ScalarVariable name="der(state.body.p)" valueReference="30109" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="491"/>
+    </ScalarVariable>
+    <!-- 532 -->
+    <ScalarVariable name="der(state.body.q)" valueReference="30110" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="492"/>
+    </ScalarVariable>
+    <!-- 533 -->
+    <ScalarVariable name="der(state.body.r)" valueReference="30111" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="493"/>
+    </ScalarVariable>
+    <!-- 534 -->
+    <ScalarVariable name="der(state.fl.unsprung)" valueReference="30112" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="494"/>
+    </ScalarVariable>
+    <!-- 535 -->
+    <ScalarVariable name="der(state.fr.unsprung)" valueReference="30113" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="495"/>
+    </ScalarVariable>
+    <!-- 536 -->
+    <ScalarVariable name="der(state.rl.unsprung)" valueReference="30114" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="496"/>
+    </ScalarVariable>
+    <!-- 537 -->
+    <ScalarVariable name="der(state.rr.unsprung)" valueReference="30115" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="497"/>
+    </ScalarVariable>
+    <!-- 538 -->
+    <ScalarVariable name="der(state.fl.unsprungRate)" valueReference="30116" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="498"/>
+    </ScalarVariable>
+    <!-- 539 -->
+    <ScalarVariable name="der(state.fr.unsprungRate)" valueReference="30117" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="499"/>
+    </ScalarVariable>
+    <!-- 540 -->
+    <ScalarVariable name="der(state.rl.unsprungRate)" valueReference="30118" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="500"/>
+    </ScalarVariable>
+    <!-- 541 -->
+    <ScalarVariable name="der(state.rr.unsprungRate)" valueReference="30119" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="501"/>
+    </ScalarVariable>
+    <!-- 542 -->
+    <ScalarVariable name="der(state.fl.omega)" valueReference="30120" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="502"/>
+    </ScalarVariable>
+    <!-- 543 -->
+    <ScalarVariable name="der(state.fr.omega)" valueReference="30121" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="503"/>
+    </ScalarVariable>
+    <!-- 544 -->
+    <ScalarVariable name="der(state.rl.omega)" valueReference="30122" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="504"/>
+    </ScalarVariable>
+    <!-- 545 -->
+    <ScalarVariable name="der(state.rr.omega)" valueReference="30123" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="505"/>
+    </ScalarVariable>
+    <!-- 546 -->
+    <ScalarVariable name="der(state.fl.slipRatio)" valueReference="30124" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="506"/>
+    </ScalarVariable>
+    <!-- 547 -->
+    <ScalarVariable name="der(state.fr.slipRatio)" valueReference="30125" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="507"/>
+    </ScalarVariable>
+    <!-- 548 -->
+    <ScalarVariable name="der(state.rl.slipRatio)" valueReference="30126" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="508"/>
+    </ScalarVariable>
+    <!-- 549 -->
+    <ScalarVariable name="der(state.rr.slipRatio)" valueReference="30127" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="509"/>
+    </ScalarVariable>
+    <!-- 550 -->
+    <ScalarVariable name="der(state.fl.tanSlipAngle)" valueReference="30128" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="510"/>
+    </ScalarVariable>
+    <!-- 551 -->
+    <ScalarVariable name="der(state.fr.tanSlipAngle)" valueReference="30129" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="511"/>
+    </ScalarVariable>
+    <!-- 552 -->
+    <ScalarVariable name="der(state.rl.tanSlipAngle)" valueReference="30130" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="512"/>
+    </ScalarVariable>
+    <!-- 553 -->
+    <ScalarVariable name="der(state.rr.tanSlipAngle)" valueReference="30131" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="513"/>
+    </ScalarVariable>
+    <!-- 554 -->
+    <ScalarVariable name="der(state.fl.airDisplacement)" valueReference="30132" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="514"/>
+    </ScalarVariable>
+    <!-- 555 -->
+    <ScalarVariable name="der(state.fr.airDisplacement)" valueReference="30133" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="515"/>
+    </ScalarVariable>
+    <!-- 556 -->
+    <ScalarVariable name="der(state.rl.airDisplacement)" valueReference="30134" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="516"/>
+    </ScalarVariable>
+    <!-- 557 -->
+    <ScalarVariable name="der(state.rr.airDisplacement)" valueReference="30135" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" derivative="517"/>
+    </ScalarVariable>
+    <!-- 558 -->
+    <ScalarVariable name="der(state.fl.airRate)" valueReference="30136" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="518"/>
+    </ScalarVariable>
+    <!-- 559 -->
+    <ScalarVariable name="der(state.fr.airRate)" valueReference="30137" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="519"/>
+    </ScalarVariable>
+    <!-- 560 -->
+    <ScalarVariable name="der(state.rl.airRate)" valueReference="30138" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="520"/>
+    </ScalarVariable>
+    <!-- 561 -->
+    <ScalarVariable name="der(state.rr.airRate)" valueReference="30139" description="Time derivative of the state" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="521"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
+      <Unknown index="64" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="65" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="66" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="67" dependencies="488 489"/>
+      <Unknown index="68" dependencies="488"/>
+      <Unknown index="69" dependencies="489"/>
+      <Unknown index="70" dependencies="490"/>
+      <Unknown index="71" dependencies="491"/>
+      <Unknown index="72" dependencies="492"/>
+      <Unknown index="73" dependencies="493"/>
+      <Unknown index="74" dependencies="485"/>
+      <Unknown index="75" dependencies="486"/>
+      <Unknown index="76" dependencies="484"/>
+      <Unknown index="77" dependencies="485 486 487 488 489 490"/>
+      <Unknown index="78" dependencies="482"/>
+      <Unknown index="79" dependencies="483"/>
+      <Unknown index="80" dependencies="484"/>
+      <Unknown index="81" dependencies="487"/>
+      <Unknown index="82" dependencies="352 353 354 359 360 361 485 494 495 498 499 506 507 510 511"/>
+      <Unknown index="83" dependencies="352 353 354 359 360 361 485 494 495 498 499 506 507 510 511"/>
+      <Unknown index="84" dependencies="359 360 361 366 367 368 373 374 375 485 495 496 497 499 500 501 507 508 509 511 512 513"/>
+      <Unknown index="85" dependencies="61"/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
       <Unknown index="90"/>
-      <Unknown index="91"/>
+      <Unknown index="91" dependencies=""/>
       <Unknown index="92"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="378"/>
-      <Unknown index="379"/>
-      <Unknown index="380"/>
-      <Unknown index="381"/>
-      <Unknown index="382"/>
-      <Unknown index="383"/>
-      <Unknown index="384"/>
-      <Unknown index="385"/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies="352 353 359 360 494 495 498 499"/>
+      <Unknown index="101" dependencies="510 511"/>
+      <Unknown index="102" dependencies="366 367 373 374 496 497 500 501"/>
+      <Unknown index="103" dependencies="512 513"/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="378" dependencies="352 353 354 485 494 495 498 499 506 510"/>
+      <Unknown index="379" dependencies="352 353 354 485 494 495 498 499 506 510"/>
+      <Unknown index="380" dependencies="352 353 494 495 498 499"/>
+      <Unknown index="381" dependencies="352 353 354 485 494 495 498 499 506 510"/>
+      <Unknown index="382" dependencies="506"/>
+      <Unknown index="383" dependencies="510"/>
+      <Unknown index="384" dependencies="352 494 495"/>
+      <Unknown index="385" dependencies="352 353 354 485 494 495 498 499 506 510"/>
       <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="388"/>
-      <Unknown index="389"/>
-      <Unknown index="390"/>
-      <Unknown index="391"/>
-      <Unknown index="392"/>
-      <Unknown index="393"/>
-      <Unknown index="394"/>
-      <Unknown index="395"/>
-      <Unknown index="396"/>
-      <Unknown index="397"/>
-      <Unknown index="398"/>
-      <Unknown index="399"/>
-      <Unknown index="400"/>
-      <Unknown index="401"/>
-      <Unknown index="402"/>
-      <Unknown index="403"/>
+      <Unknown index="387" dependencies="502"/>
+      <Unknown index="388" dependencies="61 352 353 354 359 360 361 485 494 495 498 499 506 507 510 511"/>
+      <Unknown index="389" dependencies="484 485 486 494 495"/>
+      <Unknown index="390" dependencies="484 485 486 494 495 514"/>
+      <Unknown index="391" dependencies="355 485 486 488 489 490 491 492 493 495 498 499"/>
+      <Unknown index="392" dependencies="484 485 486 494 495 514"/>
+      <Unknown index="393" dependencies="350"/>
+      <Unknown index="394" dependencies="351"/>
+      <Unknown index="395" dependencies="61 352 353 354 359 360 361 485 494 495 498 499 506 507 510 511"/>
+      <Unknown index="396" dependencies="359 360 361 485 494 495 498 499 507 511"/>
+      <Unknown index="397" dependencies="359 360 361 485 494 495 498 499 507 511"/>
+      <Unknown index="398" dependencies="359 360 494 495 498 499"/>
+      <Unknown index="399" dependencies="359 360 361 485 494 495 498 499 507 511"/>
+      <Unknown index="400" dependencies="507"/>
+      <Unknown index="401" dependencies="511"/>
+      <Unknown index="402" dependencies="359 494 495"/>
+      <Unknown index="403" dependencies="359 360 361 485 494 495 498 499 507 511"/>
       <Unknown index="404"/>
-      <Unknown index="405"/>
-      <Unknown index="406"/>
-      <Unknown index="407"/>
-      <Unknown index="408"/>
-      <Unknown index="409"/>
-      <Unknown index="410"/>
-      <Unknown index="411"/>
-      <Unknown index="412"/>
-      <Unknown index="413"/>
-      <Unknown index="414"/>
-      <Unknown index="415"/>
-      <Unknown index="416"/>
-      <Unknown index="417"/>
-      <Unknown index="418"/>
-      <Unknown index="419"/>
-      <Unknown index="420"/>
-      <Unknown index="421"/>
+      <Unknown index="405" dependencies="503"/>
+      <Unknown index="406" dependencies="61 352 353 354 359 360 361 485 494 495 498 499 506 507 510 511"/>
+      <Unknown index="407" dependencies="484 485 486 494 495"/>
+      <Unknown index="408" dependencies="484 485 486 494 495 515"/>
+      <Unknown index="409" dependencies="362 485 486 488 489 490 491 492 493 495 498 499"/>
+      <Unknown index="410" dependencies="484 485 486 494 495 515"/>
+      <Unknown index="411" dependencies="357"/>
+      <Unknown index="412" dependencies="358"/>
+      <Unknown index="413" dependencies="61 352 353 354 359 360 361 485 494 495 498 499 506 507 510 511"/>
+      <Unknown index="414" dependencies="366 367 368 485 496 497 500 501 508 512"/>
+      <Unknown index="415" dependencies="366 367 368 485 496 497 500 501 508 512"/>
+      <Unknown index="416" dependencies="366 367 496 497 500 501"/>
+      <Unknown index="417" dependencies="366 367 368 485 496 497 500 501 508 512"/>
+      <Unknown index="418" dependencies="508"/>
+      <Unknown index="419" dependencies="512"/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies="366 367 368 485 496 497 500 501 508 512"/>
       <Unknown index="422"/>
-      <Unknown index="423"/>
-      <Unknown index="424"/>
-      <Unknown index="425"/>
-      <Unknown index="426"/>
-      <Unknown index="427"/>
-      <Unknown index="428"/>
-      <Unknown index="429"/>
-      <Unknown index="430"/>
-      <Unknown index="431"/>
-      <Unknown index="432"/>
-      <Unknown index="433"/>
-      <Unknown index="434"/>
-      <Unknown index="435"/>
-      <Unknown index="436"/>
-      <Unknown index="437"/>
-      <Unknown index="438"/>
-      <Unknown index="439"/>
+      <Unknown index="423" dependencies="504"/>
+      <Unknown index="424" dependencies="62"/>
+      <Unknown index="425" dependencies="484 485 486 496 497"/>
+      <Unknown index="426" dependencies="484 485 486 496 497 516"/>
+      <Unknown index="427" dependencies="369 485 486 488 489 490 491 492 493 497 500 501"/>
+      <Unknown index="428" dependencies="484 485 486 496 497 516"/>
+      <Unknown index="429" dependencies="364"/>
+      <Unknown index="430" dependencies="365"/>
+      <Unknown index="431" dependencies="62 366 367 368 485 496 500 508 512"/>
+      <Unknown index="432" dependencies="373 374 375 485 496 497 500 501 509 513"/>
+      <Unknown index="433" dependencies="373 374 375 485 496 497 500 501 509 513"/>
+      <Unknown index="434" dependencies="373 374 496 497 500 501"/>
+      <Unknown index="435" dependencies="373 374 375 485 496 497 500 501 509 513"/>
+      <Unknown index="436" dependencies="509"/>
+      <Unknown index="437" dependencies="513"/>
+      <Unknown index="438" dependencies=""/>
+      <Unknown index="439" dependencies="373 374 375 485 496 497 500 501 509 513"/>
       <Unknown index="440"/>
-      <Unknown index="441"/>
-      <Unknown index="442"/>
-      <Unknown index="443"/>
-      <Unknown index="444"/>
-      <Unknown index="445"/>
-      <Unknown index="446"/>
-      <Unknown index="447"/>
-      <Unknown index="448"/>
-      <Unknown index="449"/>
+      <Unknown index="441" dependencies="505"/>
+      <Unknown index="442" dependencies="62"/>
+      <Unknown index="443" dependencies="484 485 486 496 497"/>
+      <Unknown index="444" dependencies="484 485 486 496 497 517"/>
+      <Unknown index="445" dependencies="376 485 486 488 489 490 491 492 493 497 500 501"/>
+      <Unknown index="446" dependencies="484 485 486 496 497 517"/>
+      <Unknown index="447" dependencies="371"/>
+      <Unknown index="448" dependencies="372"/>
+      <Unknown index="449" dependencies="62 373 374 375 485 497 501 509 513"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="522" dependencies="485 486 487 488 489 490"/>
+      <Unknown index="523" dependencies="485 486 487 488 489 490"/>
+      <Unknown index="524" dependencies="485 486 488 489 490"/>
+      <Unknown index="525" dependencies="485 486 491 492 493"/>
+      <Unknown index="526" dependencies="485 492 493"/>
+      <Unknown index="527" dependencies="485 486 492 493"/>
+      <Unknown index="528" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="529" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="530" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="531" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="532" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="533" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="534" dependencies="498"/>
+      <Unknown index="535" dependencies="499"/>
+      <Unknown index="536" dependencies="500"/>
+      <Unknown index="537" dependencies="501"/>
+      <Unknown index="538" dependencies="61 352 353 354 355 356 359 360 361 362 363 484 485 486 488 489 490 491 492 493 494 495 498 499 506 507 510 511 514 515"/>
+      <Unknown index="539" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="540" dependencies="62 366 367 368 369 370 373 374 376 377 484 485 486 488 489 490 491 492 493 496 497 500 501 508 512 516 517"/>
+      <Unknown index="541" dependencies="61 62 63 352 353 354 355 356 359 360 361 362 363 366 367 368 369 370 373 374 375 376 377 484 485 486 488 489 490 491 492 493 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513 514 515 516 517"/>
+      <Unknown index="542" dependencies="350 351 352 353 354 485 494 495 498 499 506 510"/>
+      <Unknown index="543" dependencies="357 358 359 360 361 485 494 495 498 499 507 511"/>
+      <Unknown index="544" dependencies="364 365 366 367 368 485 496 497 500 501 508 512"/>
+      <Unknown index="545" dependencies="371 372 373 374 375 485 496 497 500 501 509 513"/>
+      <Unknown index="546" dependencies="61 352 353 354 359 360 361 485 486 488 489 490 491 492 493 494 495 498 499 502 506 507 510 511"/>
+      <Unknown index="547" dependencies="61 352 353 354 359 360 361 485 486 488 489 490 491 492 493 494 495 498 499 503 506 507 510 511"/>
+      <Unknown index="548" dependencies="62 485 486 488 489 490 491 492 493 504 508"/>
+      <Unknown index="549" dependencies="62 485 486 488 489 490 491 492 493 505 509"/>
+      <Unknown index="550" dependencies="61 352 353 354 359 360 361 485 486 488 489 490 491 492 493 494 495 498 499 506 507 510 511"/>
+      <Unknown index="551" dependencies="61 352 353 354 359 360 361 485 486 488 489 490 491 492 493 494 495 498 499 506 507 510 511"/>
+      <Unknown index="552" dependencies="62 485 486 488 489 490 491 492 493 512"/>
+      <Unknown index="553" dependencies="62 485 486 488 489 490 491 492 493 513"/>
+      <Unknown index="554" dependencies="518"/>
+      <Unknown index="555" dependencies="519"/>
+      <Unknown index="556" dependencies="520"/>
+      <Unknown index="557" dependencies="521"/>
+      <Unknown index="558" dependencies="484 485 486 494 495 514 518"/>
+      <Unknown index="559" dependencies="484 485 486 494 495 515 519"/>
+      <Unknown index="560" dependencies="484 485 486 496 497 516 520"/>
+      <Unknown index="561" dependencies="484 485 486 496 497 517 521"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="46"/>
       <Unknown index="64"/>
@@ -2416,6 +2783,86 @@
       <Unknown index="479"/>
       <Unknown index="480"/>
       <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="543"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

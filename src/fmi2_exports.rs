@@ -1,5 +1,5 @@
-//! The FMI 2.0 Co-Simulation C symbols of Chassis.fmu, each forwarding to the generic
-//! `fmi2::api` for `crate::Chassis`. The ME-only functions are not exported (CS FMU).
+//! The FMI 2.0 C symbols of Chassis.fmu (Co-Simulation and Model Exchange), each
+//! forwarding to the generic `fmi2::api` for `crate::Chassis`.
 //! cbindgen reads this file (build.rs) to write `Chassis.h`, which tests/c_signatures.rs
 //! compiles against the official `fmi2Functions.h`.
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
@@ -7,8 +7,8 @@
 use crate::Chassis as M;
 use fmi2::api;
 use fmi2::types::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer,
-    fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,
+    fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
 };
 use std::ffi::c_char;
 
@@ -341,4 +341,91 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe { api::fmi2GetStringStatus::<M>(c, s, value) }
+}
+
+// ---- Model Exchange ----
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    unsafe { api::fmi2SetTime::<M>(c, time) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2SetContinuousStates::<M>(c, x, nx) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    unsafe { api::fmi2EnterEventMode::<M>(c) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    fmi2eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    unsafe { api::fmi2NewDiscreteStates::<M>(c, fmi2eventInfo) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    unsafe { api::fmi2EnterContinuousTimeMode::<M>(c) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        api::fmi2CompletedIntegratorStep::<M>(
+            c,
+            noSetFMUStatePriorToCurrentPoint,
+            enterEventMode,
+            terminateSimulation,
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2GetDerivatives::<M>(c, derivatives, nx) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    eventIndicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2GetEventIndicators::<M>(c, eventIndicators, ni) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2GetContinuousStates::<M>(c, x, nx) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2GetNominalsOfContinuousStates::<M>(c, x_nominal, nx) }
 }

@@ -8,6 +8,7 @@
 //! - `units`: unit definitions used by the table.
 //! - `fmi2_exports`: the exported C API, one line per function into the generic layer.
 
+mod exchange;
 mod fmi2_exports;
 mod model;
 pub mod preset_glue;

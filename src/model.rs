@@ -5,7 +5,7 @@ use crate::simulation::Simulation;
 use crate::{units, variables};
 use fmi2::finite::first_non_finite;
 use fmi2::model::{
-    DefaultExperiment, InstantiateContext, Log, LogLevel, Model, SetRecord, StepError,
+    DefaultExperiment, EventUpdate, InstantiateContext, Log, LogLevel, Model, SetRecord, StepError,
 };
 use fmi2::variable::{EnumType, Unit, Variable};
 use serde::{Deserialize, Serialize};
@@ -139,6 +139,114 @@ impl Model for Chassis {
         finite("start time", first_non_finite(&self.start_time))?;
         finite("tolerance", first_non_finite(&self.tolerance))?;
         self.sim.check_restored(initialised)
+    }
+
+    // ---- Model Exchange (src/exchange.rs) ----
+
+    const MODEL_EXCHANGE: bool = true;
+
+    fn number_of_event_indicators() -> usize {
+        crate::exchange::EVENT_INDICATORS
+    }
+
+    fn start_model_exchange(&mut self, _log: &mut dyn Log) -> Result<(), String> {
+        self.sim.start_exchange();
+        Ok(())
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(self.sim.vehicle.state());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.sim.vehicle.set_state(x)
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.sim.set_time(t);
+    }
+
+    fn refresh(&mut self) {
+        self.sim.refresh();
+    }
+
+    fn derivatives(&self, dx: &mut [f64]) -> Result<(), StepError> {
+        let d = self.sim.vehicle.derivative();
+        if d.len() != dx.len() {
+            return Err(StepError::Error(format!(
+                "the vehicle has {} derivatives, {} asked for",
+                d.len(),
+                dx.len()
+            )));
+        }
+        if let Some(k) = d.iter().position(|v| !v.is_finite()) {
+            return Err(StepError::Discard {
+                last_time: self.sim.time(),
+                reason: format!("derivative {k} of the state is {} (not finite)", d[k]),
+                terminate: false,
+            });
+        }
+        dx.copy_from_slice(d);
+        Ok(())
+    }
+
+    fn event_indicators(&self, z: &mut [f64]) {
+        crate::exchange::event_indicators(self, z);
+    }
+
+    /// The validity limit a state event found ends the run (fmi2Warning with the
+    /// reason, terminateSimulation); otherwise the programs and monitors take the event
+    /// like a completed step, and the next switch of a program is the next time event.
+    fn event_update(&mut self, log: &mut dyn Log) -> Result<EventUpdate, StepError> {
+        if let Some(why) = crate::exchange::limit_reached(self) {
+            log.log(LogLevel::Warning, "logModel", &why);
+            return Ok(EventUpdate {
+                terminate_simulation: true,
+                ..EventUpdate::default()
+            });
+        }
+        if let Some(done) = self.exchange_step(log)? {
+            return Ok(done);
+        }
+        Ok(EventUpdate {
+            next_event_time: self.sim.program.next_switch_after(self.sim.time()),
+            ..EventUpdate::default()
+        })
+    }
+
+    fn completed_integrator_step(&mut self, log: &mut dyn Log) -> Result<bool, StepError> {
+        Ok(self.exchange_step(log)?.is_some())
+    }
+
+    fn structure_probes() -> Vec<Self> {
+        crate::exchange::structure_probes()
+    }
+}
+
+impl Chassis {
+    /// [`crate::simulation::Simulation::exchange_step`]; a validity limit beyond which the
+    /// state went (one the integrator had no event indicator for, or stepped past) ends the
+    /// run with fmi2Warning and the reason: `Some` terminate. A non-finite state: fmi2Discard.
+    fn exchange_step(&mut self, log: &mut dyn Log) -> Result<Option<EventUpdate>, StepError> {
+        match self.sim.exchange_step() {
+            Ok(()) => Ok(None),
+            Err(e) if e.limit_name().is_some() => {
+                log.log(
+                    LogLevel::Warning,
+                    "logModel",
+                    &format!("{e}: the model's validity ends there, simulation terminated"),
+                );
+                Ok(Some(EventUpdate {
+                    terminate_simulation: true,
+                    ..EventUpdate::default()
+                }))
+            }
+            Err(e) => Err(StepError::Discard {
+                last_time: self.sim.time(),
+                reason: e.to_string(),
+                terminate: true,
+            }),
+        }
     }
 }
 

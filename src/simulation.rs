@@ -8,7 +8,7 @@
 
 use manoeuvre::{Feedback, Program, ProgramParams, Sample, SpeedPlant};
 use serde::{Deserialize, Serialize};
-use vehicle::{idx, Inputs, SimError, Vehicle};
+use vehicle::{idx, Inputs, Motion, SimError, Vehicle};
 
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Simulation {
@@ -26,6 +26,24 @@ pub struct Simulation {
     /// vehicle's own time is this or a grid point less than `1e-9 solver.step` from it
     /// (see `advance_to`), so the two clocks never drift apart.
     clock: f64,
+    /// Model Exchange: what the last completed integrator step or event left (None in
+    /// Co-Simulation, where the vehicle integrates itself).
+    pub exchange: Option<Exchange>,
+}
+
+/// Model Exchange: the importer's integrator moves the vehicle's 40 states; the programs'
+/// own states (speed-error integral, distance travelled, the fishhook's roll-rate dwell) and
+/// the monitors are discrete and advance at each completed integrator step and event, as
+/// they do at each internal step in Co-Simulation (forward Euler with the feedback at the
+/// start of the step).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Exchange {
+    /// Time and program feedback (u, roll rate) at the last completed step or event.
+    last_t: f64,
+    last_u: f64,
+    last_roll_rate: f64,
+    /// Motion there, for the validity limits' mean accelerations.
+    motion: Motion,
 }
 
 /// The finest time resolution the model needs, as a fraction of `solver.step`: a double
@@ -44,6 +62,7 @@ impl Simulation {
             grid_start: 0.0,
             grid_index: 0,
             clock: 0.0,
+            exchange: None,
         }
     }
 
@@ -245,6 +264,80 @@ impl Simulation {
     /// The time of the last communication point (the importer's).
     pub fn time(&self) -> f64 {
         self.clock
+    }
+
+    // ---- Model Exchange ----
+
+    /// From the initial state on, the importer integrates (see [`Exchange`]).
+    pub fn start_exchange(&mut self) {
+        let fb = self.feedback();
+        self.exchange = Some(Exchange {
+            last_t: self.vehicle.time(),
+            last_u: fb.u,
+            last_roll_rate: fb.roll_rate,
+            motion: self.vehicle.motion(),
+        });
+    }
+
+    /// The importer's time; the grid index follows so a saved state passes its checks.
+    pub fn set_time(&mut self, t: f64) {
+        self.vehicle.set_time(t);
+        self.clock = t;
+        let h = self.vehicle.params.solver.step;
+        if t >= self.grid_start {
+            let mut k = ((t - self.grid_start) / h).floor() as u64;
+            while k > 0 && self.grid_start + k as f64 * h > t {
+                k -= 1;
+            }
+            while self.grid_start + (k + 1) as f64 * h <= t {
+                k += 1;
+            }
+            self.grid_index = k;
+        }
+    }
+
+    /// Outputs and the state derivative at the current time, state and inputs, with the
+    /// programs' commands there. The programs' own states do not move (the fishhook's dwell
+    /// is decided at completed steps), so trial points of an integrator leave no trace.
+    pub fn refresh(&mut self) {
+        let keep = self.program.steering_state.clone();
+        self.apply_commands(self.vehicle.time());
+        self.program.steering_state = keep;
+        self.vehicle.refresh_outputs();
+    }
+
+    /// A completed integrator step or an event at the current time and state: the validity
+    /// limits (as after each internal step in Co-Simulation), then the programs advance over
+    /// the step, their commands are taken, and the monitors sample. On error nothing moved.
+    pub fn exchange_step(&mut self) -> Result<(), SimError> {
+        let Some(ex) = self.exchange.as_ref() else {
+            return Ok(());
+        };
+        let t = self.vehicle.time();
+        let (t0, fb0) = (
+            ex.last_t,
+            Feedback {
+                u: ex.last_u,
+                roll_rate: ex.last_roll_rate,
+            },
+        );
+        let mut motion = ex.motion;
+        self.vehicle.check_limits(&mut motion)?;
+        if t > t0 {
+            self.program.advance(t0, t - t0, fb0);
+        }
+        self.apply_commands(t);
+        self.vehicle.refresh_outputs();
+        let s = self.sample();
+        self.program.observe(&s);
+        let fb = self.feedback();
+        self.exchange = Some(Exchange {
+            last_t: t,
+            last_u: fb.u,
+            last_roll_rate: fb.roll_rate,
+            motion,
+        });
+        Ok(())
     }
 }
 

@@ -22,6 +22,7 @@
 //! | 20000-20999 | vehicle outputs |
 //! | 21000-21999 | per-corner outputs |
 //! | 22000-22999 | per-axle outputs |
+//! | 30000-30039, 30100-30139 | continuous states and their derivatives (`exchange`) |
 //! | 90000- | test-only variables |
 //!
 //! Signs and axes are ISO 8855 (x forward, y left, z up; positive roll = right side down,
@@ -1055,6 +1056,7 @@ fn build() -> Vec<Variable<M>> {
     t.extend(corner_outputs!(2, "rl", 21200));
     t.extend(corner_outputs!(3, "rr", 21300));
     t.extend(crate::preset_glue::rows());
+    t.extend(crate::exchange::rows());
     #[cfg(feature = "panic-test")]
     t.push(input(
         90000,

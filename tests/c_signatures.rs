@@ -30,8 +30,9 @@ fn official_headers() -> PathBuf {
     }
 }
 
-/// The 34 FMI 2.0 functions a Co-Simulation FMU exports (no Model Exchange ones).
-const CS_FUNCTIONS: [&str; 34] = [
+/// The 44 FMI 2.0 functions an FMU of both interfaces exports: the 34 of Co-Simulation
+/// (with the common ones), then the 10 of Model Exchange.
+const FUNCTIONS: [&str; 44] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2SetDebugLogging",
@@ -66,6 +67,16 @@ const CS_FUNCTIONS: [&str; 34] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 ];
 
 #[test]
@@ -97,7 +108,7 @@ fn exported_signatures_match_the_official_headers() {
 }
 
 #[test]
-fn header_declares_exactly_the_co_simulation_functions() {
+fn header_declares_exactly_the_fmi2_functions_of_both_interfaces() {
     let header = std::fs::read_to_string(Path::new(HEADER_DIR).join("Chassis.h"))
         .expect("build.rs wrote Chassis.h");
     let mut declared: Vec<&str> = header
@@ -107,13 +118,13 @@ fn header_declares_exactly_the_co_simulation_functions() {
         .filter(|name| name.starts_with("fmi2"))
         .collect();
     declared.sort_unstable();
-    let mut expected = CS_FUNCTIONS.to_vec();
+    let mut expected = FUNCTIONS.to_vec();
     expected.sort_unstable();
     assert_eq!(declared, expected);
     // Every one is checked in the C file too.
     let c = std::fs::read_to_string(Path::new(ROOT).join("tests/c/signatures.c"))
         .expect("tests/c/signatures.c");
-    for name in CS_FUNCTIONS {
+    for name in FUNCTIONS {
         assert!(
             c.contains(&format!("CHECK({name})")),
             "{name} not checked in signatures.c"

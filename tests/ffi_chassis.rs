@@ -493,7 +493,7 @@ mod exported {
             .is_null());
             assert!(fmi2Instantiate(
                 c"a".as_ptr(),
-                fmi2Type::fmi2ModelExchange,
+                fmi2Type(2),
                 g.as_ptr(),
                 r.as_ptr(),
                 &functions,
@@ -501,6 +501,18 @@ mod exported {
                 0
             )
             .is_null());
+            // Model Exchange is the FMU's other interface.
+            let me = fmi2Instantiate(
+                c"a".as_ptr(),
+                fmi2Type::fmi2ModelExchange,
+                g.as_ptr(),
+                r.as_ptr(),
+                &functions,
+                0,
+                0,
+            );
+            assert!(!me.is_null());
+            fmi2FreeInstance(me);
         }
         let lines = env.lines.lock().unwrap();
         let errors: Vec<&str> = lines
@@ -510,7 +522,7 @@ mod exported {
             .collect();
         assert_eq!(errors.len(), 4, "{lines:?}");
         assert!(errors[2].contains("GUID {0} does not match"));
-        assert!(errors[3].contains("not fmi2CoSimulation"));
+        assert!(errors[3].contains("fmuType 2 is neither"));
     }
 
     #[test]

@@ -152,6 +152,30 @@ unsafe fn with_instance<M: Model>(
 }
 
 const NULL_ARRAY: &str = "NULL array with nvr > 0";
+const CS_ONLY: &str = "a Co-Simulation function, and this instance is Model Exchange";
+const ME_ONLY: &str = "a Model Exchange function, and this instance is Co-Simulation";
+
+/// [`with_instance`] for the Model Exchange functions: refused for a Co-Simulation instance.
+///
+/// # Safety
+/// As [`with_instance`].
+unsafe fn with_me_instance<M: Model>(
+    c: fmi2Component,
+    func: &str,
+    allowed: u32,
+    f: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_instance::<M>(c, func, allowed, |inst| {
+            if inst.model_exchange {
+                f(inst)
+            } else {
+                inst.fail(func, fmi2Error, ME_ONLY)
+            }
+        })
+    }
+}
 
 /// What a state function says of a pointer that is not a live state of the instance.
 const NOT_LIVE: &str =
@@ -186,8 +210,14 @@ pub fn instantiate_with_sink<M: Model>(
         let expected = guid::<M>();
         let refusal = if name.is_empty() {
             Some("fmi2Instantiate: instanceName is NULL or empty".to_owned())
-        } else if fmu_type != fmi2Type::fmi2CoSimulation {
-            Some(format!("fmi2Instantiate: fmuType {} is not fmi2CoSimulation; this FMU supports Co-Simulation only", fmu_type.0))
+        } else if fmu_type == fmi2Type::fmi2ModelExchange && !M::MODEL_EXCHANGE {
+            Some(
+                "fmi2Instantiate: fmuType fmi2ModelExchange: this FMU supports Co-Simulation only"
+                    .to_owned(),
+            )
+        } else if fmu_type != fmi2Type::fmi2CoSimulation && fmu_type != fmi2Type::fmi2ModelExchange
+        {
+            Some(format!("fmi2Instantiate: fmuType {} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)", fmu_type.0))
         } else if fmu_guid != Some(expected.as_str()) {
             Some(format!(
                 "fmi2Instantiate: GUID {} does not match this FMU's {expected}",
@@ -216,6 +246,7 @@ pub fn instantiate_with_sink<M: Model>(
             return null_mut();
         };
         let mut inst = Instance::<M>::from_parts(ctx, expected, core, sink, logging_on);
+        inst.model_exchange = fmu_type == fmi2Type::fmi2ModelExchange;
         if let Some(w) = warning {
             // Delivered whatever the debug settings: the model may miss its resources.
             inst.logger.always(
@@ -660,9 +691,21 @@ pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate
                     // The stop time belongs to the importer's experiment, not to the model's
                     // state: keep the one this instance was set up with, so a run restored from
                     // a state saved at the end of an earlier run can continue past that end.
+                    let me_state =
+                        matches!(s.core.state, State::EventMode | State::ContinuousTimeMode);
+                    let cs_state = matches!(s.core.state, State::StepComplete | State::StepFailed);
+                    if (me_state && !inst.model_exchange) || (cs_state && inst.model_exchange) {
+                        let m = format!(
+                            "FMUstate in {:?} is of the other interface than this instance",
+                            s.core.state
+                        );
+                        return inst.fail(F, fmi2Error, &m);
+                    }
                     let stop_time = inst.core.stop_time;
                     inst.core = s.core.clone();
                     inst.core.stop_time = stop_time;
+                    // Derived values a state does not carry are computed again on demand.
+                    inst.core.stale = true;
                     fmi2OK
                 }
                 Err(status) => status,
@@ -794,28 +837,43 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     }
 }
 
-// ---- unsupported derivatives ----
+// ---- derivatives ----
 
+/// Both interfaces; provided with Model Exchange (see [`crate::jacobian`]).
+///
 /// # Safety
-/// `c` is NULL or a live instance of `M`.
+/// `c` is NULL or a live instance of `M`; arrays NULL or of their lengths.
 pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     const F: &str = "fmi2GetDirectionalDerivative";
     // SAFETY: caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::GET_DIRECTIONAL_DERIVATIVE, |inst| {
-            inst.fail(
-                F,
-                fmi2Error,
-                "not supported (providesDirectionalDerivative=\"false\")",
-            )
+            if !M::MODEL_EXCHANGE {
+                return inst.fail(
+                    F,
+                    fmi2Error,
+                    "not supported (providesDirectionalDerivative=\"false\")",
+                );
+            }
+            match (
+                slice(vUnknown_ref, nUnknown),
+                slice(vKnown_ref, nKnown),
+                slice(dvKnown, nKnown),
+                slice_mut(dvUnknown, nUnknown),
+            ) {
+                (Some(u), Some(k), Some(dv), Some(out)) => {
+                    inst.directional_derivative(u, k, dv, out)
+                }
+                _ => inst.fail(F, fmi2Error, "NULL array with a length > 0"),
+            }
         })
     }
 }
@@ -877,6 +935,9 @@ pub unsafe fn fmi2DoStep<M: Model>(
     // SAFETY: caller contract.
     unsafe {
         with_instance::<M>(c, "fmi2DoStep", mask::DO_STEP, |inst| {
+            if inst.model_exchange {
+                return inst.fail("fmi2DoStep", fmi2Error, CS_ONLY);
+            }
             inst.do_step(currentCommunicationPoint, communicationStepSize)
         })
     }
@@ -915,6 +976,9 @@ unsafe fn status_getter<M: Model, T>(
     // SAFETY: caller contract.
     unsafe {
         with_instance::<M>(c, func, mask::STATUS, |inst| {
+            if inst.model_exchange {
+                return inst.fail(func, fmi2Error, CS_ONLY);
+            }
             let Some(slot) = value.as_mut() else {
                 return inst.fail(func, fmi2Error, "value is NULL");
             };
@@ -1002,4 +1066,222 @@ pub unsafe fn fmi2GetStringStatus<M: Model>(
 ) -> fmi2Status {
     // SAFETY: caller contract.
     unsafe { status_getter::<M, fmi2String>(c, "fmi2GetStringStatus", s, value, |_, _| None) }
+}
+
+// ---- Model Exchange ----
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2SetTime<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe { with_me_instance::<M>(c, "fmi2SetTime", mask::SET_TIME, |inst| inst.set_time(time)) }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `x` NULL or of `nx` elements.
+pub unsafe fn fmi2SetContinuousStates<M: Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SetContinuousStates";
+    // SAFETY: caller contract.
+    unsafe {
+        with_me_instance::<M>(c, F, mask::SET_CONTINUOUS_STATES, |inst| {
+            match slice(x, nx) {
+                Some(x) => inst.set_continuous_states(x),
+                None => inst.fail(F, fmi2Error, "x is NULL with nx > 0"),
+            }
+        })
+    }
+}
+
+/// The frame of the four ME array getters.
+///
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `p` NULL or of `n` elements.
+unsafe fn me_array<M: Model>(
+    c: fmi2Component,
+    func: &str,
+    allowed: u32,
+    p: *mut fmi2Real,
+    n: usize,
+    f: impl FnOnce(&mut Instance<M>, &mut [f64]) -> fmi2Status,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_me_instance::<M>(c, func, allowed, |inst| match slice_mut(p, n) {
+            Some(out) => f(inst, out),
+            None => inst.fail(func, fmi2Error, "NULL array with a length > 0"),
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `derivatives` NULL or of `nx` elements.
+pub unsafe fn fmi2GetDerivatives<M: Model>(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        me_array::<M>(
+            c,
+            "fmi2GetDerivatives",
+            mask::GET_STATE_VALUES,
+            derivatives,
+            nx,
+            |i, d| i.get_derivatives(d),
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `eventIndicators` NULL or of `ni` elements.
+pub unsafe fn fmi2GetEventIndicators<M: Model>(
+    c: fmi2Component,
+    eventIndicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        me_array::<M>(
+            c,
+            "fmi2GetEventIndicators",
+            mask::GET_STATE_VALUES,
+            eventIndicators,
+            ni,
+            |i, z| i.get_event_indicators(z),
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `x` NULL or of `nx` elements.
+pub unsafe fn fmi2GetContinuousStates<M: Model>(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        me_array::<M>(
+            c,
+            "fmi2GetContinuousStates",
+            mask::GET_STATE_VALUES,
+            x,
+            nx,
+            |i, x| i.get_continuous_states(x),
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `x_nominal` NULL or of `nx` elements.
+pub unsafe fn fmi2GetNominalsOfContinuousStates<M: Model>(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        me_array::<M>(
+            c,
+            "fmi2GetNominalsOfContinuousStates",
+            mask::GET_NOMINALS,
+            x_nominal,
+            nx,
+            |i, n| i.get_nominals(n),
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2EnterEventMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_me_instance::<M>(c, "fmi2EnterEventMode", mask::ENTER_EVENT_MODE, |inst| {
+            inst.enter_event_mode()
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; `eventInfo` NULL or writable.
+pub unsafe fn fmi2NewDiscreteStates<M: Model>(
+    c: fmi2Component,
+    eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    const F: &str = "fmi2NewDiscreteStates";
+    // SAFETY: caller contract.
+    unsafe {
+        with_me_instance::<M>(c, F, mask::NEW_DISCRETE_STATES, |inst| {
+            let Some(info) = eventInfo.as_mut() else {
+                return inst.fail(F, fmi2Error, "eventInfo is NULL");
+            };
+            match inst.new_discrete_states() {
+                Ok((u, status)) => {
+                    let b = |x: bool| if x { fmi2True } else { fmi2False };
+                    // This model's discrete states settle in one pass.
+                    info.newDiscreteStatesNeeded = fmi2False;
+                    info.terminateSimulation = b(u.terminate_simulation);
+                    info.nominalsOfContinuousStatesChanged = fmi2False;
+                    info.valuesOfContinuousStatesChanged = b(u.values_of_continuous_states_changed);
+                    info.nextEventTimeDefined = b(u.next_event_time.is_some());
+                    info.nextEventTime = u.next_event_time.unwrap_or(0.0);
+                    status
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`.
+pub unsafe fn fmi2EnterContinuousTimeMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: caller contract.
+    unsafe {
+        with_me_instance::<M>(
+            c,
+            "fmi2EnterContinuousTimeMode",
+            mask::ENTER_CONTINUOUS_TIME_MODE,
+            |inst| inst.enter_continuous_time_mode(),
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of `M`; the two flags NULL or writable.
+pub unsafe fn fmi2CompletedIntegratorStep<M: Model>(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2CompletedIntegratorStep";
+    // SAFETY: caller contract.
+    unsafe {
+        with_me_instance::<M>(c, F, mask::COMPLETED_INTEGRATOR_STEP, |inst| {
+            let (Some(enter), Some(term)) = (enterEventMode.as_mut(), terminateSimulation.as_mut())
+            else {
+                return inst.fail(
+                    F,
+                    fmi2Error,
+                    "enterEventMode or terminateSimulation is NULL",
+                );
+            };
+            match inst.completed_integrator_step() {
+                Ok((t, status)) => {
+                    // No step events: every event is a time or a state event.
+                    *enter = fmi2False;
+                    *term = if t { fmi2True } else { fmi2False };
+                    status
+                }
+                Err(status) => status,
+            }
+        })
+    }
 }

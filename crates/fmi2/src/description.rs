@@ -7,8 +7,10 @@ use crate::instance::settable;
 use crate::log::categories;
 use crate::model::{InstantiateContext, Model};
 use crate::variable::{Accessor, Causality, Initial, Variability, Variable};
-use std::collections::HashSet;
+use std::any::TypeId;
+use std::collections::{HashMap, HashSet};
 use std::fmt::Write;
+use std::sync::{Mutex, OnceLock};
 
 /// The context start values are read with: no resources, so they cannot depend on files.
 pub fn start_context() -> InstantiateContext {
@@ -19,9 +21,38 @@ pub fn start_context() -> InstantiateContext {
 }
 
 /// The GUID: FNV-1a 128 of the XML generated with an empty guid, as `{8-4-4-4-12}`.
-/// fmi2Instantiate compares the importer's GUID against this.
+/// fmi2Instantiate compares the importer's GUID against this. Computed once per model
+/// type and process (the XML's `dependencies` come from probing the model, which takes
+/// tens of milliseconds); the 38 bytes it keeps are never freed.
 pub fn guid<M: Model>() -> String {
-    guid_string(fnv1a_128(xml::<M>("").as_bytes()))
+    static CACHE: OnceLock<Mutex<HashMap<TypeId, String>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    if let Some(g) = cache
+        .lock()
+        .ok()
+        .and_then(|c| c.get(&TypeId::of::<M>()).cloned())
+    {
+        return g;
+    }
+    let g = guid_string(fnv1a_128(xml::<M>("").as_bytes()));
+    if let Ok(mut c) = cache.lock() {
+        c.insert(TypeId::of::<M>(), g.clone());
+    }
+    g
+}
+
+/// The continuous states: (row of `x`, row of `der(x)`) for each `der(x)` row of the
+/// table whose `x` is a row too, in the order of the `der(x)` rows (the state order).
+pub fn state_rows<M>(table: &[Variable<M>]) -> Vec<(usize, usize)> {
+    table
+        .iter()
+        .enumerate()
+        .filter_map(|(d, v)| {
+            let x = v.name.strip_prefix("der(")?.strip_suffix(')')?;
+            let s = table.iter().position(|w| w.name == x)?;
+            Some((s, d))
+        })
+        .collect()
 }
 
 /// The complete `modelDescription.xml`.
@@ -116,6 +147,8 @@ pub fn outputs<M: Model>() -> Vec<usize> {
         .collect()
 }
 
+/// Outputs with initial approx/calculated, calculated parameters, and the continuous
+/// states and derivatives with initial approx/calculated (FMI 2.0 section 2.2.8).
 pub fn initial_unknowns<M: Model>() -> Vec<usize> {
     let calculated = |v: &Variable<M>| {
         matches!(
@@ -123,26 +156,77 @@ pub fn initial_unknowns<M: Model>() -> Vec<usize> {
             Some(Initial::Approx | Initial::Calculated)
         )
     };
-    M::variables()
-        .iter()
+    let vars = M::variables();
+    let states = state_rows(&vars);
+    let is_state = |k: usize| states.iter().any(|(s, d)| *s == k || *d == k);
+    vars.iter()
         .enumerate()
-        .filter(|(_, v)| {
+        .filter(|(k, v)| {
             (v.causality == Causality::Output && calculated(v))
                 || v.causality == Causality::CalculatedParameter
+                || (is_state(*k) && calculated(v))
         })
         .map(|(k, _)| k + 1)
         .collect()
 }
 
+/// 1-based indices of the `der(x)` rows (ModelStructure/Derivatives), in state order.
+pub fn derivatives<M: Model>() -> Vec<usize> {
+    state_rows(&M::variables())
+        .iter()
+        .map(|(_, d)| d + 1)
+        .collect()
+}
+
+/// The `dependencies` of each unknown of Outputs and Derivatives, as 1-based indices of
+/// the knowns (continuous states and continuous Real inputs), probed from the model (see
+/// [`crate::jacobian`]); None for every unknown when the model gives no probes, and for
+/// non-Real outputs (each may then depend on every known).
+pub fn dependencies<M: Model>() -> Result<HashMap<usize, Vec<usize>>, String> {
+    let probes = M::structure_probes();
+    let mut deps = HashMap::new();
+    if probes.is_empty() {
+        return Ok(deps);
+    }
+    let table = M::variables();
+    let known_rows = crate::jacobian::structure_knowns(&table);
+    let unknowns: Vec<usize> = outputs::<M>()
+        .into_iter()
+        .chain(derivatives::<M>())
+        .map(|k| k - 1)
+        .filter(|r| matches!(table[*r].accessor, Accessor::Real { .. }))
+        .collect();
+    let pattern = crate::jacobian::sparsity(&probes, &table, &known_rows, &unknowns)?;
+    for (u, row) in unknowns.iter().zip(pattern) {
+        let mut on: Vec<usize> = known_rows
+            .iter()
+            .zip(row)
+            .filter(|(_, nz)| *nz)
+            .map(|(k, _)| k + 1)
+            .collect();
+        on.sort_unstable();
+        deps.insert(u + 1, on);
+    }
+    Ok(deps)
+}
+
 fn xml<M: Model>(guid: &str) -> String {
     let vars = M::variables();
     let start = M::new(&start_context());
+    let states = state_rows(&vars);
+    let n_indicators = if M::MODEL_EXCHANGE {
+        M::number_of_event_indicators()
+    } else {
+        0
+    };
+    // A model without probes, or whose probing fails (its test says why), declares none.
+    let deps = dependencies::<M>().unwrap_or_default();
     let mut x = String::new();
     let e = escape;
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" generationTool="{}" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" generationTool="{}" variableNamingConvention="structured" numberOfEventIndicators="{n_indicators}">"#,
         e(M::MODEL_NAME),
         e(guid),
         e(M::DESCRIPTION),
@@ -150,9 +234,18 @@ fn xml<M: Model>(guid: &str) -> String {
         e(M::VERSION),
         e(concat!("fmi2 crate (Rust) ", env!("CARGO_PKG_VERSION"))),
     );
+    // Directional derivatives come with Model Exchange: both need the model's refresh.
+    let dd = M::MODEL_EXCHANGE;
+    if M::MODEL_EXCHANGE {
+        let _ = writeln!(
+            x,
+            r#"  <ModelExchange modelIdentifier="{}" completedIntegratorStepNotNeeded="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>"#,
+            e(M::MODEL_IDENTIFIER)
+        );
+    }
     let _ = writeln!(
         x,
-        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>"#,
+        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="{dd}"/>"#,
         e(M::MODEL_IDENTIFIER)
     );
 
@@ -284,6 +377,9 @@ fn xml<M: Model>(guid: &str) -> String {
         if v.has_start() {
             let _ = write!(x, r#" start="{}""#, start_text(v, &start));
         }
+        if let Some((s, _)) = states.iter().find(|(_, d)| *d == k) {
+            let _ = write!(x, r#" derivative="{}""#, s + 1);
+        }
         x.push_str("/>\n    </ScalarVariable>\n");
     }
     x.push_str("  </ModelVariables>\n");
@@ -291,16 +387,30 @@ fn xml<M: Model>(guid: &str) -> String {
     x.push_str("  <ModelStructure>\n");
     for (element, list) in [
         ("Outputs", outputs::<M>()),
+        ("Derivatives", derivatives::<M>()),
         ("InitialUnknowns", initial_unknowns::<M>()),
     ] {
         if list.is_empty() {
             continue;
         }
-        // No `dependencies` attribute: each unknown may depend on every known, which is
-        // always correct for this model-agnostic layer.
+        // Outputs and Derivatives carry the probed `dependencies`; without them (and for
+        // InitialUnknowns, whose knowns are the parameters) each unknown may depend on
+        // every known, which is always correct.
         let _ = writeln!(x, "    <{element}>");
         for index in list {
-            let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
+            match deps.get(&index).filter(|_| element != "InitialUnknowns") {
+                Some(on) => {
+                    let list: Vec<String> = on.iter().map(|k| k.to_string()).collect();
+                    let _ = writeln!(
+                        x,
+                        r#"      <Unknown index="{index}" dependencies="{}"/>"#,
+                        list.join(" ")
+                    );
+                }
+                None => {
+                    let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
+                }
+            }
         }
         let _ = writeln!(x, "    </{element}>");
     }

@@ -2,7 +2,7 @@
 //! Rust over slices. `api` turns C pointers into these calls.
 
 use crate::log::{Filter, LogSink, Logger, ModelLog};
-use crate::model::{InstantiateContext, Model, SetRecord, StepError};
+use crate::model::{EventUpdate, InstantiateContext, Model, SetRecord, StepError};
 use crate::state::Snapshots;
 use crate::types::fmi2Status::{self, *};
 use crate::variable::{Accessor, Causality, Initial, Variability, Variable};
@@ -10,7 +10,9 @@ use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 use std::sync::Arc;
 
-/// The FMI 2.0 Co-Simulation states (plus Fatal: poisoned, only FreeInstance).
+/// The FMI 2.0 states of Co-Simulation (StepComplete, StepFailed) and Model Exchange
+/// (EventMode, ContinuousTimeMode), the ones both share, and Fatal (poisoned, only
+/// FreeInstance). An instance only ever reaches the states of its own interface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum State {
     Instantiated,
@@ -20,6 +22,8 @@ pub enum State {
     Terminated,
     Error,
     Fatal,
+    EventMode,
+    ContinuousTimeMode,
 }
 
 impl State {
@@ -35,6 +39,11 @@ impl State {
 /// ("for debugging only"), debug logging, reset and free; not terminate nor the status
 /// getters. In Fatal it allows nothing; this FMU still lets the importer free what it holds
 /// (fmi2FreeFMUstate, fmi2FreeInstance), so memory is never lost.
+///
+/// Model Exchange (section 3.2.3, cf. Reference-FMUs): the same masks carry its EventMode
+/// and ContinuousTimeMode columns, and the ME-only masks below. A Co-Simulation instance
+/// never reaches those two states, a Model Exchange instance never StepComplete or
+/// StepFailed; the functions of the other interface are refused by the API by interface.
 pub mod mask {
     use super::State::*;
     pub const ALL_BUT_FATAL: u32 = Instantiated.bit()
@@ -42,20 +51,29 @@ pub mod mask {
         | StepComplete.bit()
         | StepFailed.bit()
         | Terminated.bit()
-        | Error.bit();
+        | Error.bit()
+        | EventMode.bit()
+        | ContinuousTimeMode.bit();
     pub const SET_DEBUG_LOGGING: u32 = ALL_BUT_FATAL;
     pub const SETUP_EXPERIMENT: u32 = Instantiated.bit();
     pub const ENTER_INITIALIZATION_MODE: u32 = Instantiated.bit();
     pub const EXIT_INITIALIZATION_MODE: u32 = InitializationMode.bit();
     pub const DO_STEP: u32 = StepComplete.bit();
-    pub const TERMINATE: u32 = StepComplete.bit() | StepFailed.bit();
+    pub const TERMINATE: u32 =
+        StepComplete.bit() | StepFailed.bit() | EventMode.bit() | ContinuousTimeMode.bit();
     pub const RESET: u32 = ALL_BUT_FATAL;
     pub const GET: u32 = InitializationMode.bit()
         | StepComplete.bit()
         | StepFailed.bit()
         | Terminated.bit()
-        | Error.bit();
-    pub const SET: u32 = Instantiated.bit() | InitializationMode.bit() | StepComplete.bit();
+        | Error.bit()
+        | EventMode.bit()
+        | ContinuousTimeMode.bit();
+    pub const SET: u32 = Instantiated.bit()
+        | InitializationMode.bit()
+        | StepComplete.bit()
+        | EventMode.bit()
+        | ContinuousTimeMode.bit();
     pub const FMU_STATE: u32 = ALL_BUT_FATAL;
     /// fmi2FreeFMUstate: the FMU-state column plus Fatal (see above).
     pub const FREE_FMU_STATE: u32 = ALL_BUT_FATAL | Fatal.bit();
@@ -67,6 +85,22 @@ pub mod mask {
         StepComplete.bit() | StepFailed.bit() | Terminated.bit() | Error.bit();
     /// Only in stepInProgress, which this FMU never enters.
     pub const CANCEL_STEP: u32 = 0;
+
+    // Model Exchange only.
+    pub const SET_TIME: u32 = EventMode.bit() | ContinuousTimeMode.bit();
+    pub const SET_CONTINUOUS_STATES: u32 = ContinuousTimeMode.bit();
+    /// fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetContinuousStates: also in
+    /// Initialization Mode, where the model has evaluated the initial state.
+    pub const GET_STATE_VALUES: u32 = InitializationMode.bit()
+        | EventMode.bit()
+        | ContinuousTimeMode.bit()
+        | Terminated.bit()
+        | Error.bit();
+    pub const GET_NOMINALS: u32 = Instantiated.bit() | GET_STATE_VALUES;
+    pub const ENTER_EVENT_MODE: u32 = EventMode.bit() | ContinuousTimeMode.bit();
+    pub const NEW_DISCRETE_STATES: u32 = EventMode.bit();
+    pub const ENTER_CONTINUOUS_TIME_MODE: u32 = EventMode.bit();
+    pub const COMPLETED_INTEGRATOR_STEP: u32 = ContinuousTimeMode.bit();
 }
 
 /// Everything an FMU state snapshot holds: the model and the glue's own bookkeeping.
@@ -87,6 +121,10 @@ pub struct Core<M> {
     pub set_record: SetRecord,
     /// Something was set since the model last ran [`Model::evaluate`].
     pub dirty: bool,
+    /// The time, the states or an input changed since the model last ran
+    /// [`Model::refresh`] (Model Exchange, directional derivatives, restored states).
+    #[serde(skip)]
+    pub stale: bool,
 }
 
 impl<M: Model> Core<M> {
@@ -105,6 +143,7 @@ impl<M: Model> Core<M> {
             last_step_status: fmi2OK,
             set_record: SetRecord::default(),
             dirty: true,
+            stale: false,
         }
     }
 }
@@ -150,13 +189,20 @@ pub struct Instance<M: Model> {
     pub core: Core<M>,
     /// The FMU states handed out and not yet freed (freed with the instance).
     pub snapshots: Snapshots<M>,
+    /// Instantiated as fmi2ModelExchange (else Co-Simulation).
+    pub model_exchange: bool,
+    /// Rows of the continuous states and of their derivatives, in state order.
+    states: Vec<(usize, usize)>,
+    /// Time of the last event (fmi2SetTime may not go before it).
+    last_event_time: f64,
 }
 
 /// Positions of a getter call that remember their row (longer calls search the rest).
 const GET_MEMO: usize = 64;
 const NO_ROW: u32 = u32::MAX;
 
-/// Whether `v` may be set in `state` (FMI 2.0 CS, section 4.2.4 state machine).
+/// Whether `v` may be set in `state` (FMI 2.0 CS section 4.2.4, ME section 3.2.3: in
+/// Event Mode as after a step, in Continuous-Time Mode only continuous inputs).
 pub fn settable<M>(v: &Variable<M>, state: State) -> bool {
     let input = v.causality == Causality::Input;
     let initial = v.effective_initial();
@@ -166,9 +212,10 @@ pub fn settable<M>(v: &Variable<M>, state: State) -> bool {
             input || (non_constant && matches!(initial, Some(Initial::Exact | Initial::Approx)))
         }
         State::InitializationMode => input || (non_constant && initial == Some(Initial::Exact)),
-        State::StepComplete => {
+        State::StepComplete | State::EventMode => {
             input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
         }
+        State::ContinuousTimeMode => input && v.variability == Variability::Continuous,
         _ => false,
     }
 }
@@ -203,7 +250,12 @@ impl<M: Model> Instance<M> {
         let mut lookup: Vec<(u32, usize)> =
             table.iter().enumerate().map(|(k, v)| (v.vr, k)).collect();
         lookup.sort_unstable();
+        let states = crate::description::state_rows(&table);
+        let last_event_time = core.model.time();
         Instance {
+            model_exchange: false,
+            states,
+            last_event_time,
             logger: Logger::new(
                 ctx.instance_name.clone(),
                 sink,
@@ -360,16 +412,30 @@ impl<M: Model> Instance<M> {
         };
         // Evaluated again even when a get just did: the exit must not depend on the flag.
         let core = &mut self.core;
+        let me = self.model_exchange;
         let result = core
             .model
             .evaluate(&core.set_record, &mut log)
-            .and_then(|()| core.model.exit_initialization(&mut log));
+            .and_then(|()| core.model.exit_initialization(&mut log))
+            .and_then(|()| {
+                if me {
+                    core.model.start_model_exchange(&mut log)
+                } else {
+                    Ok(())
+                }
+            });
         core.dirty = false;
         let worst = log.worst;
         match result {
             Ok(()) => {
-                self.core.state = State::StepComplete;
+                self.core.state = if me {
+                    State::EventMode
+                } else {
+                    State::StepComplete
+                };
                 self.core.last_successful_time = self.core.model.time();
+                self.last_event_time = self.core.model.time();
+                self.core.stale = me;
                 worst
             }
             Err(m) => self.fail("fmi2ExitInitializationMode", fmi2Error, &m),
@@ -453,6 +519,7 @@ impl<M: Model> Instance<M> {
     /// Back to Instantiated with every start value: a freshly created model.
     pub fn reset(&mut self) -> fmi2Status {
         self.core = Core::fresh(&self.ctx);
+        self.last_event_time = self.core.model.time();
         self.strings.clear();
         fmi2OK
     }
@@ -500,6 +567,7 @@ impl<M: Model> Instance<M> {
             Ok(status) => status,
             Err(status) => return status,
         };
+        self.refresh_if_stale();
         for (k, (vr, slot)) in vrs.iter().zip(out.iter_mut()).enumerate() {
             let v = match self.variable_at(k, *vr) {
                 Ok(r) => &self.table[r],
@@ -677,7 +745,260 @@ impl<M: Model> Instance<M> {
         }
         if self.core.state != State::Instantiated && !vrs.is_empty() {
             self.core.model.after_set();
+            if self.model_exchange {
+                self.core.stale = true;
+            }
         }
         fmi2OK
+    }
+
+    // ---- Model Exchange ----
+
+    /// Brings the model's outputs and derivatives up to date when the time, the states or
+    /// an input changed since it last did.
+    pub fn refresh_if_stale(&mut self) {
+        if self.core.stale {
+            self.core.model.refresh();
+            self.core.stale = false;
+        }
+    }
+
+    /// Number of continuous states (the table's `der(x)` rows).
+    pub fn number_of_states(&self) -> usize {
+        self.states.len()
+    }
+
+    fn check_len(
+        &mut self,
+        func: &str,
+        what: &str,
+        n: usize,
+        want: usize,
+    ) -> Result<(), fmi2Status> {
+        if n == want {
+            return Ok(());
+        }
+        Err(self.fail(
+            func,
+            fmi2Error,
+            &format!("{what} {n} differs from the model's {want}"),
+        ))
+    }
+
+    pub fn set_time(&mut self, t: f64) -> fmi2Status {
+        const F: &str = "fmi2SetTime";
+        if !t.is_finite() {
+            return self.fail(F, fmi2Error, &format!("time {t} is not finite"));
+        }
+        if t < self.last_event_time {
+            let m = format!(
+                "time {t} lies before the last event at {} (the integration cannot go back past an event)",
+                self.last_event_time
+            );
+            return self.fail(F, fmi2Error, &m);
+        }
+        self.core.model.set_time(t);
+        self.core.stale = true;
+        fmi2OK
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
+        const F: &str = "fmi2SetContinuousStates";
+        if let Err(s) = self.check_len(F, "nx", x.len(), self.states.len()) {
+            return s;
+        }
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let name = self.table[self.states[k].0].name;
+            let m = format!("state {k} ({name}) = {} is not finite", x[k]);
+            return self.fail(F, fmi2Error, &m);
+        }
+        match self.core.model.set_continuous_states(x) {
+            Ok(()) => {
+                self.core.stale = true;
+                fmi2OK
+            }
+            Err(m) => self.fail(F, fmi2Error, &m),
+        }
+    }
+
+    /// The outcome of a model hook that may fail like a step.
+    fn step_result<T>(&mut self, func: &str, r: Result<T, StepError>) -> Result<T, fmi2Status> {
+        match r {
+            Ok(v) => Ok(v),
+            Err(StepError::Discard {
+                last_time,
+                reason,
+                terminate,
+            }) => {
+                self.core.terminated |= terminate;
+                let m = format!("at t = {last_time}: {reason}");
+                Err(self.fail(func, fmi2Discard, &m))
+            }
+            Err(StepError::Error(m)) => Err(self.fail(func, fmi2Error, &m)),
+        }
+    }
+
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetDerivatives";
+        if let Err(s) = self.check_len(F, "nx", dx.len(), self.states.len()) {
+            return s;
+        }
+        if let Err(s) = self.evaluate_if_dirty(F) {
+            return s;
+        }
+        self.refresh_if_stale();
+        let r = self.core.model.derivatives(dx);
+        match self.step_result(F, r) {
+            Ok(()) => fmi2OK,
+            Err(s) => s,
+        }
+    }
+
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetEventIndicators";
+        if let Err(s) = self.check_len(F, "ni", z.len(), M::number_of_event_indicators()) {
+            return s;
+        }
+        if let Err(s) = self.evaluate_if_dirty(F) {
+            return s;
+        }
+        self.refresh_if_stale();
+        self.core.model.event_indicators(z);
+        fmi2OK
+    }
+
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetContinuousStates";
+        if let Err(s) = self.check_len(F, "nx", x.len(), self.states.len()) {
+            return s;
+        }
+        if let Err(s) = self.evaluate_if_dirty(F) {
+            return s;
+        }
+        self.core.model.continuous_states(x);
+        fmi2OK
+    }
+
+    pub fn get_nominals(&mut self, n: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetNominalsOfContinuousStates";
+        if let Err(s) = self.check_len(F, "nx", n.len(), self.states.len()) {
+            return s;
+        }
+        self.core.model.nominals_of_continuous_states(n);
+        fmi2OK
+    }
+
+    pub fn enter_event_mode(&mut self) -> fmi2Status {
+        self.core.state = State::EventMode;
+        self.last_event_time = self.core.model.time();
+        fmi2OK
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> fmi2Status {
+        self.core.state = State::ContinuousTimeMode;
+        fmi2OK
+    }
+
+    /// fmi2NewDiscreteStates; the model's answer, or the failure.
+    pub fn new_discrete_states(&mut self) -> Result<(EventUpdate, fmi2Status), fmi2Status> {
+        const F: &str = "fmi2NewDiscreteStates";
+        self.refresh_if_stale();
+        let mut log = ModelLog {
+            logger: &mut self.logger,
+            worst: fmi2OK,
+        };
+        let r = self.core.model.event_update(&mut log);
+        let worst = log.worst;
+        let update = self.step_result(F, r)?;
+        // The event may have changed inputs, programs or states.
+        self.core.stale = true;
+        self.last_event_time = self.core.model.time();
+        self.core.last_successful_time = self.core.model.time();
+        if update.terminate_simulation {
+            self.core.terminated = true;
+        }
+        Ok((update, worst))
+    }
+
+    /// fmi2CompletedIntegratorStep: whether the simulation must terminate, or the failure.
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, fmi2Status), fmi2Status> {
+        const F: &str = "fmi2CompletedIntegratorStep";
+        self.refresh_if_stale();
+        let mut log = ModelLog {
+            logger: &mut self.logger,
+            worst: fmi2OK,
+        };
+        let r = self.core.model.completed_integrator_step(&mut log);
+        let worst = log.worst;
+        let terminate = self.step_result(F, r)?;
+        self.core.stale = true;
+        self.core.last_successful_time = self.core.model.time();
+        if terminate {
+            self.core.terminated = true;
+        }
+        Ok((terminate, worst))
+    }
+
+    // ---- directional derivatives ----
+
+    /// fmi2GetDirectionalDerivative: `dv_unknown = J dv_known`, J the partial derivatives
+    /// of the unknowns (Real outputs, derivatives, states or locals) with respect to the
+    /// knowns (continuous states and Real inputs) at the current point. See
+    /// [`crate::jacobian`] for the evaluation.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> fmi2Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        if let Err(s) = self.evaluate_if_dirty(F) {
+            return s;
+        }
+        if let Some(k) = dv_known.iter().position(|v| !v.is_finite()) {
+            let m = format!("dvKnown[{k}] = {} is not finite", dv_known[k]);
+            return self.fail(F, fmi2Error, &m);
+        }
+        let mut ks = Vec::with_capacity(knowns.len());
+        for vr in knowns {
+            match self
+                .row(*vr)
+                .map(|r| (r, crate::jacobian::known(&self.table, &self.states, r)))
+            {
+                Some((_, Some(k))) => ks.push(k),
+                Some((r, None)) => {
+                    let m = format!(
+                        "{} (vr {vr}) is not a known of the Jacobian (a continuous state or a Real input)",
+                        self.table[r].name
+                    );
+                    return self.fail(F, fmi2Error, &m);
+                }
+                None => return self.fail(F, fmi2Error, &format!("unknown value reference {vr}")),
+            }
+        }
+        let mut us = Vec::with_capacity(unknowns.len());
+        for vr in unknowns {
+            match self.row(*vr) {
+                Some(r) if matches!(self.table[r].accessor, Accessor::Real { .. }) => us.push(r),
+                Some(r) => {
+                    let m = format!(
+                        "{} (vr {vr}) is a {} variable, not Real",
+                        self.table[r].name,
+                        self.table[r].accessor.type_name()
+                    );
+                    return self.fail(F, fmi2Error, &m);
+                }
+                None => return self.fail(F, fmi2Error, &format!("unknown value reference {vr}")),
+            }
+        }
+        self.refresh_if_stale();
+        match crate::jacobian::directional(&self.core.model, &self.table, &ks, dv_known, &us) {
+            Ok(d) => {
+                dv_unknown.copy_from_slice(&d);
+                fmi2OK
+            }
+            Err(m) => self.fail(F, fmi2Error, &m),
+        }
     }
 }

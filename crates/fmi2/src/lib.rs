@@ -38,6 +38,7 @@ pub mod description;
 pub mod finite;
 mod hash;
 pub mod instance;
+pub mod jacobian;
 pub mod log;
 pub mod model;
 pub mod state;

@@ -1,4 +1,6 @@
-//! The trait a model implements to be wrapped as an FMI 2.0 Co-Simulation FMU.
+//! The trait a model implements to be wrapped as an FMI 2.0 FMU: Co-Simulation always,
+//! Model Exchange beside it when the model provides its continuous states (the ME hooks
+//! at the end of [`Model`], with defaults for a Co-Simulation-only model).
 //! The glue owns the state machine, argument checks, logging, FMU state and the C API;
 //! the model owns its numbers.
 
@@ -95,6 +97,17 @@ pub enum StepError {
     Error(String),
 }
 
+/// What the model says after handling an event (fmi2NewDiscreteStates).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventUpdate {
+    /// The continuous states were changed at the event (the importer must read them again).
+    pub values_of_continuous_states_changed: bool,
+    /// The model cannot go on from here (e.g. a validity limit was reached).
+    pub terminate_simulation: bool,
+    /// The next time event after the current time, if any.
+    pub next_event_time: Option<f64>,
+}
+
 /// A model that the FMI 2.0 glue can wrap.
 ///
 /// `Clone` gives fmi2GetFMUstate; `Serialize`/`DeserializeOwned` give the serialised
@@ -170,5 +183,76 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// that come from bytes, never for in-memory snapshots. Default: nothing more to check.
     fn check_restored(&self, _initialised: bool) -> Result<(), String> {
         Ok(())
+    }
+
+    // ---- Model Exchange (defaults: a Co-Simulation-only model) ----
+    //
+    // The continuous states are the table's variables `x` that have a `der(x)` row, in the
+    // order of the `der(x)` rows; the glue counts them and hands the model slices of that
+    // length. Getters of state, derivative and output rows read what [`Model::refresh`]
+    // computed last: the glue calls it after the time, the states or an input changed and
+    // before anything is read.
+
+    /// Whether the FMU also provides Model Exchange (`<ModelExchange>` in the XML and
+    /// fmi2Instantiate with fmi2ModelExchange).
+    const MODEL_EXCHANGE: bool = false;
+
+    /// Number of event indicators (`numberOfEventIndicators`).
+    fn number_of_event_indicators() -> usize {
+        0
+    }
+
+    /// ME only, after fmi2ExitInitializationMode succeeded: from now on the importer
+    /// integrates the continuous states and the model keeps no integrator of its own.
+    fn start_model_exchange(&mut self, _log: &mut dyn Log) -> Result<(), String> {
+        Err("this model provides Co-Simulation only".to_owned())
+    }
+
+    /// fmi2GetContinuousStates.
+    fn continuous_states(&self, _x: &mut [f64]) {}
+
+    /// fmi2SetContinuousStates (length checked by the glue; values finite).
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// fmi2SetTime (finite; the glue checks it does not go back past the last event).
+    fn set_time(&mut self, _t: f64) {}
+
+    /// Brings outputs and derivatives up to date with the time, states and inputs.
+    fn refresh(&mut self) {}
+
+    /// fmi2GetDerivatives, after [`Model::refresh`].
+    fn derivatives(&self, _dx: &mut [f64]) -> Result<(), StepError> {
+        Ok(())
+    }
+
+    /// fmi2GetEventIndicators, after [`Model::refresh`]: a sign change of an indicator
+    /// between two points of the integration is a state event.
+    fn event_indicators(&self, _z: &mut [f64]) {}
+
+    /// fmi2GetNominalsOfContinuousStates: typical magnitudes (default 1).
+    fn nominals_of_continuous_states(&self, n: &mut [f64]) {
+        n.fill(1.0);
+    }
+
+    /// fmi2NewDiscreteStates: handle the event at the current time and state (time events,
+    /// state events, the first call after initialisation).
+    fn event_update(&mut self, _log: &mut dyn Log) -> Result<EventUpdate, StepError> {
+        Ok(EventUpdate::default())
+    }
+
+    /// fmi2CompletedIntegratorStep: the importer accepted the integration up to the
+    /// current time and state. Returns whether the simulation must terminate.
+    fn completed_integrator_step(&mut self, _log: &mut dyn Log) -> Result<bool, StepError> {
+        Ok(false)
+    }
+
+    /// Model values at which the glue probes the Jacobian's sparsity for the ModelStructure
+    /// `dependencies` (each should be initialised and ready to evaluate, and together they
+    /// should visit every regime of the model). Empty: no `dependencies` attributes (each
+    /// unknown may depend on every known).
+    fn structure_probes() -> Vec<Self> {
+        Vec::new()
     }
 }

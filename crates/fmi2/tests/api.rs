@@ -66,7 +66,7 @@ fn instantiate_refuses_empty_name_wrong_guid_and_model_exchange() {
             Some("a"),
             fmi2Type::fmi2ModelExchange,
             Some(guid.as_str()),
-            "not fmi2CoSimulation",
+            "supports Co-Simulation only",
         ),
         (Some("a"), fmi2Type(7), Some(guid.as_str()), "fmuType 7"),
     ];

@@ -125,6 +125,23 @@ impl Program {
         self.distance += fb.u * h;
     }
 
+    /// The first time after `t` at which a program switches (the steering program's
+    /// [`SteeringParams::switch_times`], the speed controller's release at the start), if
+    /// any: the next time event of an importer's integrator. A switch closer to `t` than
+    /// `1e-12 (1 + |t|)` counts as reached.
+    pub fn next_switch_after(&self, t: f64) -> Option<f64> {
+        let p = &self.params;
+        let mut times = p.steering.switch_times(&self.steering_state);
+        if p.speed.effective_mode(p.steering.kind) == SpeedMode::ReleaseAtStart {
+            times.push(p.steering.start_time);
+        }
+        let eps = 1e-12 * (1.0 + t.abs());
+        times
+            .into_iter()
+            .filter(|s| *s > t + eps)
+            .min_by(f64::total_cmp)
+    }
+
     /// Sine-with-dwell timing when that program runs.
     pub fn swd_timing(&self) -> Option<SwdTiming> {
         SwdTiming::of(&self.params.steering)

@@ -152,6 +152,39 @@ impl SteeringParams {
             }
     }
 
+    /// The times at which the program's angle or its rate jumps (start, ends of ramps and
+    /// dwells), absolute, in increasing order: time events for an importer's integrator.
+    /// `state`: the fishhook's roll-rate dwell, once it ended.
+    pub fn switch_times(&self, state: &SteeringState) -> Vec<f64> {
+        let t0 = self.start_time;
+        let t_a = self.amplitude.abs() / self.rate;
+        let mut t = match self.kind {
+            SteeringKind::External => vec![],
+            SteeringKind::Step | SteeringKind::Ramp => vec![0.0, t_a],
+            SteeringKind::JTurn => vec![0.0],
+            SteeringKind::Fishhook => {
+                let dwell_end = state.dwell_end.unwrap_or(t_a + self.dwell_time);
+                let down_end = dwell_end + 2.0 * t_a;
+                let hold_end = down_end + self.hold_time;
+                vec![0.0, t_a, dwell_end, down_end, hold_end, hold_end + t_a]
+            }
+            SteeringKind::SineWithDwell => {
+                let period = 1.0 / self.frequency;
+                vec![
+                    0.0,
+                    0.75 * period,
+                    0.75 * period + self.dwell_time,
+                    period + self.dwell_time,
+                ]
+            }
+            SteeringKind::SineSweep => vec![0.0, self.sweep_duration],
+        };
+        for x in &mut t {
+            *x += t0;
+        }
+        t
+    }
+
     /// Time from the program start at which the steering is complete (the "completion of
     /// steer" of FMVSS 126), s; `None` for programs that never end.
     pub fn steer_duration(&self) -> Option<f64> {

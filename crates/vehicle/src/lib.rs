@@ -166,8 +166,8 @@ enum Reject {
 
 /// What the validity check compares between accepted substeps: time, heading and yaw-frame
 /// velocity of the sprung CG, vertical speeds of the wheel centres.
-#[derive(Clone, Copy)]
-struct Motion {
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct Motion {
     t: f64,
     yaw: f64,
     cg: [f64; 3],
@@ -182,6 +182,66 @@ impl Motion {
             cg: model::cg_yaw_velocity(x),
             wheels: model::wheel_vertical_speeds(p, x),
         }
+    }
+}
+
+/// The validity limits at the accepted state `x` at `t`: finite, |roll| and |pitch| within
+/// their limits, and the mean accelerations since `last` (which becomes this state).
+fn check_validity(p: &Params, last: &mut Motion, t: f64, x: &[f64]) -> Result<(), Reject> {
+    if !x.iter().all(|v| v.is_finite()) {
+        return Err(Reject::NonFinite);
+    }
+    let roll = x[idx::ROLL];
+    if roll.abs() > p.roll_limit {
+        return Err(Reject::Roll(roll));
+    }
+    let pitch = x[idx::PITCH];
+    if pitch.abs() > p.pitch_limit {
+        return Err(Reject::Pitch(pitch));
+    }
+    let now = Motion::of(p, t, x);
+    let dt = now.t - last.t;
+    if dt > 0.0 {
+        let a = model::velocity_change(last.cg, last.yaw, now.cg, now.yaw) / dt;
+        if a > p.body_acceleration_limit {
+            return Err(Reject::Body(a));
+        }
+        for i in 0..4 {
+            let a = (now.wheels[i] - last.wheels[i]).abs() / dt;
+            if a > p.wheel_acceleration_limit {
+                return Err(Reject::Wheel(i, a));
+            }
+        }
+    }
+    *last = now;
+    Ok(())
+}
+
+/// The error of a state that failed [`check_validity`] in the step after `time`.
+fn rejected(p: &Params, error: Reject, time: f64) -> SimError {
+    match error {
+        Reject::NonFinite => SimError::NonFinite { time },
+        Reject::Roll(roll) => SimError::RollLimit {
+            time,
+            roll,
+            limit: p.roll_limit,
+        },
+        Reject::Pitch(pitch) => SimError::PitchLimit {
+            time,
+            pitch,
+            limit: p.pitch_limit,
+        },
+        Reject::Body(acceleration) => SimError::BodyAcceleration {
+            time,
+            acceleration,
+            limit: p.body_acceleration_limit,
+        },
+        Reject::Wheel(corner, acceleration) => SimError::WheelAcceleration {
+            time,
+            corner,
+            acceleration,
+            limit: p.wheel_acceleration_limit,
+        },
     }
 }
 
@@ -281,43 +341,11 @@ impl Vehicle {
                 t_end,
             });
         }
-        let limit = self.params.roll_limit;
-        let pitch_limit = self.params.pitch_limit;
-        let body_limit = self.params.body_acceleration_limit;
-        let wheel_limit = self.params.wheel_acceleration_limit;
         let p = &self.params;
         // The mean accelerations over each accepted substep: the change of velocity since
         // the last accepted state over the time since it.
         let mut last = Motion::of(p, self.time, &self.state);
-        let check = move |t: f64, x: &[f64]| -> Result<(), Reject> {
-            if !x.iter().all(|v| v.is_finite()) {
-                return Err(Reject::NonFinite);
-            }
-            let roll = x[idx::ROLL];
-            if roll.abs() > limit {
-                return Err(Reject::Roll(roll));
-            }
-            let pitch = x[idx::PITCH];
-            if pitch.abs() > pitch_limit {
-                return Err(Reject::Pitch(pitch));
-            }
-            let now = Motion::of(p, t, x);
-            let dt = now.t - last.t;
-            if dt > 0.0 {
-                let a = model::velocity_change(last.cg, last.yaw, now.cg, now.yaw) / dt;
-                if a > body_limit {
-                    return Err(Reject::Body(a));
-                }
-                for i in 0..4 {
-                    let a = (now.wheels[i] - last.wheels[i]).abs() / dt;
-                    if a > wheel_limit {
-                        return Err(Reject::Wheel(i, a));
-                    }
-                }
-            }
-            last = now;
-            Ok(())
-        };
+        let check = move |t: f64, x: &[f64]| check_validity(p, &mut last, t, x);
         let cached = match &self.dx_for {
             Some(i) if *i == self.inputs && self.dx.len() == N_STATES => Some(&self.dx[..]),
             _ => None,
@@ -340,39 +368,7 @@ impl Vehicle {
         self.dx_for = None;
         match res {
             Ok(()) => Ok(()),
-            Err(SolverError::Rejected {
-                error: Reject::NonFinite,
-                time,
-            }) => Err(SimError::NonFinite { time }),
-            Err(SolverError::Rejected {
-                error: Reject::Roll(roll),
-                time,
-            }) => Err(SimError::RollLimit { time, roll, limit }),
-            Err(SolverError::Rejected {
-                error: Reject::Pitch(pitch),
-                time,
-            }) => Err(SimError::PitchLimit {
-                time,
-                pitch,
-                limit: pitch_limit,
-            }),
-            Err(SolverError::Rejected {
-                error: Reject::Body(acceleration),
-                time,
-            }) => Err(SimError::BodyAcceleration {
-                time,
-                acceleration,
-                limit: body_limit,
-            }),
-            Err(SolverError::Rejected {
-                error: Reject::Wheel(corner, acceleration),
-                time,
-            }) => Err(SimError::WheelAcceleration {
-                time,
-                corner,
-                acceleration,
-                limit: wheel_limit,
-            }),
+            Err(SolverError::Rejected { error, time }) => Err(rejected(&self.params, error, time)),
             Err(SolverError::StepTooSmall { time }) => Err(SimError::StepTooSmall { time }),
             Err(SolverError::NonFinite { time }) => Err(SimError::NonFinite { time }),
         }
@@ -475,6 +471,32 @@ impl Vehicle {
         self.state.copy_from_slice(x);
         self.dx_for = None;
         Ok(())
+    }
+
+    /// Model Exchange: the importer's integrator owns the time. Sets the model time (the
+    /// state is set with [`Vehicle::set_state`]); outputs follow at the next refresh.
+    pub fn set_time(&mut self, t: f64) {
+        self.time = t;
+        self.dx_for = None;
+    }
+
+    /// `f(state)` of the last [`Vehicle::refresh_outputs`] (its inputs and state), the
+    /// derivative of the state vector; empty before the first refresh of a restored value.
+    pub fn derivative(&self) -> &[f64] {
+        &self.dx
+    }
+
+    /// The motion the validity limits compare against: that of the current state.
+    pub fn motion(&self) -> Motion {
+        Motion::of(&self.params, self.time, &self.state)
+    }
+
+    /// Model Exchange, at an accepted state: the validity limits that
+    /// [`Vehicle::integrate_to`] checks after each substep, the mean accelerations taken
+    /// since `last` (moved to the current state when the check passes).
+    pub fn check_limits(&self, last: &mut Motion) -> Result<(), SimError> {
+        check_validity(&self.params, last, self.time, &self.state)
+            .map_err(|e| rejected(&self.params, e, last.t))
     }
 
     /// Quantities derived at initialisation (sprung mass, static loads, ...).
