@@ -194,17 +194,9 @@ impl Model for Chassis {
         crate::exchange::event_indicators(self, z);
     }
 
-    /// The validity limit a state event found ends the run (fmi2Warning with the
-    /// reason, terminateSimulation); otherwise the programs and monitors take the event
-    /// like a completed step, and the next switch of a program is the next time event.
+    /// The programs and monitors take the event like a completed step (a validity limit
+    /// reached ends the run there), and the next switch of a program is the next time event.
     fn event_update(&mut self, log: &mut dyn Log) -> Result<EventUpdate, StepError> {
-        if let Some(why) = crate::exchange::limit_reached(self) {
-            log.log(LogLevel::Warning, "logModel", &why);
-            return Ok(EventUpdate {
-                terminate_simulation: true,
-                ..EventUpdate::default()
-            });
-        }
         if let Some(done) = self.exchange_step(log)? {
             return Ok(done);
         }
@@ -224,10 +216,19 @@ impl Model for Chassis {
 }
 
 impl Chassis {
-    /// [`crate::simulation::Simulation::exchange_step`]; a validity limit beyond which the
-    /// state went (one the integrator had no event indicator for, or stepped past) ends the
-    /// run with fmi2Warning and the reason: `Some` terminate. A non-finite state: fmi2Discard.
+    /// [`crate::simulation::Simulation::exchange_step`]; a validity limit reached (the roll
+    /// or pitch limit a state event found, to within a micro-radian, or any limit the state
+    /// went beyond) ends the run with fmi2Warning and the reason: `Some` terminate. A
+    /// non-finite state: fmi2Discard.
     fn exchange_step(&mut self, log: &mut dyn Log) -> Result<Option<EventUpdate>, StepError> {
+        let ended = EventUpdate {
+            terminate_simulation: true,
+            ..EventUpdate::default()
+        };
+        if let Some(why) = crate::exchange::limit_reached(self) {
+            log.log(LogLevel::Warning, "logModel", &why);
+            return Ok(Some(ended));
+        }
         match self.sim.exchange_step() {
             Ok(()) => Ok(None),
             Err(e) if e.limit_name().is_some() => {
@@ -236,10 +237,7 @@ impl Chassis {
                     "logModel",
                     &format!("{e}: the model's validity ends there, simulation terminated"),
                 );
-                Ok(Some(EventUpdate {
-                    terminate_simulation: true,
-                    ..EventUpdate::default()
-                }))
+                Ok(Some(ended))
             }
             Err(e) => Err(StepError::Discard {
                 last_time: self.sim.time(),
