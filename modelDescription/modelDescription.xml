@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{28333739-ebe2-e88c-2e39-b5e3ac9ac21d}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="Chassis" guid="{fefd9021-57d2-d67d-63a2-050334cf8de1}" description="Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units" author="Chassis.fmu developers" version="0.1.0" generationTool="fmi2 crate (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="Chassis" completedIntegratorStepNotNeeded="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Chassis" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -2459,7 +2459,7 @@
       <Unknown index="81" dependencies="487"/>
       <Unknown index="82" dependencies="352 353 354 359 360 361 485 494 495 498 499 506 507 510 511"/>
       <Unknown index="83" dependencies="352 353 354 359 360 361 485 494 495 498 499 506 507 510 511"/>
-      <Unknown index="84" dependencies="359 360 361 366 367 368 373 374 375 485 495 496 497 499 500 501 507 508 509 511 512 513"/>
+      <Unknown index="84" dependencies="352 353 354 359 360 361 366 367 368 373 374 375 485 494 495 496 497 498 499 500 501 506 507 508 509 510 511 512 513"/>
       <Unknown index="85" dependencies="61"/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>

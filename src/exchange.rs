@@ -410,10 +410,14 @@ pub fn preset_model(preset: Preset) -> Result<M, String> {
     Ok(m)
 }
 
-/// The ModelStructure probes: every preset, each at three states moved from its static
-/// equilibrium (cornering, braking and driving, one wheel off the ground) with inputs that
-/// reach every term: steer, drive and brake torques below the lock, road, friction, damper,
-/// active forces and crosswind.
+/// States per vehicle of the probes: an output such as the largest tyre utilisation
+/// depends on the wheel that has it, so each wheel must have it at some probe.
+const PROBES_PER_VEHICLE: usize = 12;
+
+/// The ModelStructure probes: every preset, each at states moved from its static
+/// equilibrium in turn cornering, braking and driving, one wheel off the ground, with
+/// inputs that reach every term: steer, drive and brake torques below the lock, road,
+/// friction, damper, active forces and crosswind.
 pub fn structure_probes() -> Vec<M> {
     let mut rng = Lcg(0x5eed_c4a5_515f_0001);
     let mut probes = Vec::new();
@@ -435,7 +439,7 @@ pub fn structure_probes() -> Vec<M> {
         }
     }
     for base in bases {
-        for case in 0..3 {
+        for case in (0..PROBES_PER_VEHICLE).map(|k| k % 3) {
             let mut m = base.clone();
             let mut x = m.sim.vehicle.state().to_vec();
             let mut r = || rng.next();

@@ -116,22 +116,21 @@ def test_time_events_fire_at_the_program_switching_times(fmu_path, md, items, ca
     assert np.allclose(events, expected, rtol=0, atol=1e-12), (events, expected)
 
 
-def test_the_roll_limit_is_a_state_event_that_ends_the_run(fmu_path, items):
+def test_the_roll_limit_is_a_state_event_that_ends_the_run(fmu_path, items, capsys):
     """The truck rolls over in a 60 km/h J-turn: in CS DoStep is discarded at the roll limit;
-    in ME the roll-limit event indicator stops the integration there, fmi2NewDiscreteStates
-    says terminateSimulation with a warning naming the limit, and the last sample sits on it."""
+    in ME the roll-limit event indicator stops the integration there and the run ends with a
+    warning naming the limit (terminateSimulation). fmpy's default logger prints the
+    messages: a logger of the test's own would leave fmpy's native logger proxy pointing at
+    a freed callback for later tests."""
     sv = {"vehicle.preset": items["vehicle.preset"]["truck"], "manoeuvre.kind": items["manoeuvre.kind"]["jTurn"],
           "vehicle.initialSpeed": 60 / 3.6, "manoeuvre.amplitude": np.radians(180.0)}
-    messages = []
-
-    def logger(env, name, status, category, message):
-        messages.append((status, message.decode()))
-
+    capsys.readouterr()
     me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
                       start_values=sv, stop_time=8.0, output_interval=0.01, output=["body.roll"],
-                      logger=logger, debug_logging=True)
+                      debug_logging=True)
+    messages = [("WARNING", line) for line in capsys.readouterr().out.splitlines() if line.startswith("[WARNING]")]
     assert me["time"][-1] < 8.0
-    ends = [m for s, m in messages if s == 1 and "vehicle.rollLimit" in m and "terminated" in m]
+    ends = [m for s, m in messages if "vehicle.rollLimit" in m and "terminated" in m]
     assert len(ends) == 1, messages
     t_me = float(re.search(r"at t = (\S+) s", ends[0]).group(1))
     roll = float(re.search(r"roll (\S+) rad", ends[0]).group(1))

@@ -8,7 +8,9 @@
 //! truncation error O(e^4), rounding error about 2^-52 |f| / e. With `e` = 1e-5 of each
 //! known's scale (its magnitude, at least its nominal or 1) both stay below 1e-10 of the
 //! result for a smooth right-hand side. A model whose right-hand side has kinks (contact
-//! on/off, friction saturation) gets a one-sided value within `e` of a kink. Written here
+//! on/off, friction saturation) gets a one-sided value within `e` of a kink. An input at a
+//! bound of its range is moved into the range only (a one-sided second-order difference,
+//! error O(e^2)). Written here
 //! rather than with a dual-number crate: the models on this layer are plain `f64` code, and
 //! a dual-number evaluation would need every model generic over its number type.
 //!
@@ -160,6 +162,31 @@ pub fn directional<M: Model>(
         knowns,
         unknowns,
     };
+    // An input at a bound of its range (a brake torque of 0) is moved into the range only:
+    // a one-sided second-order difference, (-3 f(0) + 4 f(e) - f(2e)) / 2e.
+    let room = |sign: f64| {
+        knowns.iter().zip(dv).all(|(k, d)| match *k {
+            Known::Input(r) => {
+                let v = &table[r];
+                let Accessor::Real { get, .. } = v.accessor else {
+                    return true;
+                };
+                let to = get(model) + sign * 2.0 * e * d;
+                v.min.is_none_or(|m| to >= m) && v.max.is_none_or(|m| to <= m)
+            }
+            Known::State(_) => true,
+        })
+    };
+    let (up, down) = (room(1.0), room(-1.0));
+    if up != down {
+        let e = if up { e } else { -e };
+        let f0 = at.values_at(dv, 0.0)?;
+        let f1 = at.values_at(dv, e)?;
+        let f2 = at.values_at(dv, 2.0 * e)?;
+        return Ok((0..unknowns.len())
+            .map(|i| (-3.0 * f0[i] + 4.0 * f1[i] - f2[i]) / (2.0 * e))
+            .collect());
+    }
     let d1 = at.central(dv, e)?;
     let d2 = at.central(dv, 0.5 * e)?;
     Ok(d1
