@@ -1,15 +1,16 @@
-//! Chassis.fmu: the vehicle model of the `vehicle` crate behind the generic FMI 2.0
-//! Co-Simulation layer of the `fmi2` crate.
+//! Chassis.fmu: the vehicle model of the `vehicle` crate behind the generic FMI 2.0 layer
+//! of the `fmi2` crate, as Co-Simulation and as Model Exchange.
 //!
 //! - `model`: maps FMI calls onto the vehicle (no physics, no C types).
 //! - `variables`: the variable table, the only place an FMI variable is declared.
 //! - `simulation`: the vehicle driven by the built-in manoeuvres, road and speed programs,
 //!   with the stability monitors (no FMI types).
 //! - `units`: unit definitions used by the table.
-//! - `fmi2_exports`: the exported C API, one line per function into the generic layer.
+//! - `exchange`: Model Exchange: the continuous states and their derivatives as variables,
+//!   the event indicators, the probes of the ModelStructure dependencies.
+//! - the exported C API: `fmi2::export!(Chassis)`, every FMI function of the generic layer.
 
 mod exchange;
-mod fmi2_exports;
 mod model;
 pub mod preset_glue;
 pub mod simulation;
@@ -18,6 +19,8 @@ mod variables;
 pub mod vehicle_file;
 
 pub use model::Chassis;
+
+fmi2::export!(Chassis);
 
 pub const DESCRIPTION: &str =
     "Full-vehicle chassis, suspension and tyre model (6-DOF body, wheel hop or solid axles, wheel spin, transient tyres), ISO 8855 axes, SI units";
