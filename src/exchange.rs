@@ -373,6 +373,35 @@ pub fn limit_reached(m: &M) -> Option<String> {
     None
 }
 
+/// Moves a state `x` at random from a static equilibrium, as far as a vehicle in a hard
+/// manoeuvre goes: body attitude and rates, unsprung motion, wheel spin, transient slips,
+/// air-spring pipes; `case` 2 also lifts the front-left wheel off the ground (what acts only
+/// in contact drops out, what acts only in the air shows).
+pub fn move_from_equilibrium(x: &mut [f64], case: usize, rng: &mut Lcg) {
+    let mut r = || rng.next();
+    x[idx::ROLL] += 0.02 * r();
+    x[idx::PITCH] += 0.01 * r();
+    x[idx::YAW] += 0.3 * r();
+    x[idx::Z] += 0.01 * r();
+    x[idx::V] += 0.8 * r();
+    x[idx::W] += 0.05 * r();
+    x[idx::P] += 0.1 * r();
+    x[idx::Q] += 0.05 * r();
+    x[idx::R] += 0.3 * r();
+    for c in 0..4 {
+        x[idx::ZU + c] += 0.005 * r();
+        x[idx::WU + c] += 0.05 * r();
+        x[idx::OMEGA + c] *= 1.0 + 0.03 * r();
+        x[idx::KAPPA + c] += 0.03 * r();
+        x[idx::ALPHA + c] += 0.04 * r();
+        x[idx::AIR_W + c] += 0.002 * r();
+        x[idx::AIR_V + c] += 0.01 * r();
+    }
+    if case == 2 {
+        x[idx::ZU] += 0.15;
+    }
+}
+
 /// A log that drops everything (probes are built without an importer).
 struct Quiet;
 
@@ -382,10 +411,10 @@ impl Log for Quiet {
 
 /// Deterministic pseudo-random numbers in [-1, 1] (a 64-bit LCG; the probes must be the
 /// same on every build, since the XML and its GUID come from them).
-struct Lcg(u64);
+pub struct Lcg(pub u64);
 
 impl Lcg {
-    fn next(&mut self) -> f64 {
+    pub fn next(&mut self) -> f64 {
         self.0 = self
             .0
             .wrapping_mul(6364136223846793005)
@@ -442,30 +471,8 @@ pub fn structure_probes() -> Vec<M> {
         for case in (0..PROBES_PER_VEHICLE).map(|k| k % 3) {
             let mut m = base.clone();
             let mut x = m.sim.vehicle.state().to_vec();
+            move_from_equilibrium(&mut x, case, &mut rng);
             let mut r = || rng.next();
-            x[idx::ROLL] += 0.02 * r();
-            x[idx::PITCH] += 0.01 * r();
-            x[idx::YAW] += 0.3 * r();
-            x[idx::Z] += 0.01 * r();
-            x[idx::V] += 0.8 * r();
-            x[idx::W] += 0.05 * r();
-            x[idx::P] += 0.1 * r();
-            x[idx::Q] += 0.05 * r();
-            x[idx::R] += 0.3 * r();
-            for c in 0..4 {
-                x[idx::ZU + c] += 0.005 * r();
-                x[idx::WU + c] += 0.05 * r();
-                x[idx::OMEGA + c] *= 1.0 + 0.03 * r();
-                x[idx::KAPPA + c] += 0.03 * r();
-                x[idx::ALPHA + c] += 0.04 * r();
-                x[idx::AIR_W + c] += 0.002 * r();
-                x[idx::AIR_V + c] += 0.01 * r();
-            }
-            if case == 2 {
-                // The front-left wheel off the ground: what acts only in contact drops out,
-                // what acts only in the air shows.
-                x[idx::ZU] += 0.15;
-            }
             let e = &mut m.sim.external;
             e.steering_wheel_angle = 0.5 * r();
             e.rear_steer_angle = 0.01 * r();

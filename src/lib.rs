@@ -10,7 +10,7 @@
 //!   the event indicators, the probes of the ModelStructure dependencies.
 //! - the exported C API: `fmi2::export!(Chassis)`, every FMI function of the generic layer.
 
-mod exchange;
+pub mod exchange;
 mod model;
 pub mod preset_glue;
 pub mod simulation;

@@ -13,6 +13,7 @@
 
 mod params_common;
 
+use chassis::exchange::{move_from_equilibrium, Lcg};
 use chassis::Chassis;
 use fmi2::api;
 use fmi2::log::MemorySink;
@@ -21,19 +22,6 @@ use fmi2::types::*;
 use fmi2::variable::{Accessor, Causality, Variability};
 use params_common::{enum_value, row, table};
 use std::collections::BTreeSet;
-
-/// Deterministic numbers in [-1, 1] (another seed than the FMU's own probes).
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
-}
 
 struct Me {
     c: fmi2Component,
@@ -177,32 +165,11 @@ fn inputs() -> Vec<&'static str> {
         .collect()
 }
 
-/// The state moved at random from the equilibrium, as the FMU's probes move theirs.
+/// The state moved at random from the equilibrium as the FMU's probes move theirs, with
+/// another seed.
 fn moved(x0: &[f64], case: usize, rng: &mut Lcg) -> Vec<f64> {
-    use vehicle::idx;
     let mut x = x0.to_vec();
-    let mut r = || rng.next();
-    x[idx::ROLL] += 0.02 * r();
-    x[idx::PITCH] += 0.01 * r();
-    x[idx::YAW] += 0.3 * r();
-    x[idx::Z] += 0.01 * r();
-    x[idx::V] += 0.8 * r();
-    x[idx::W] += 0.05 * r();
-    x[idx::P] += 0.1 * r();
-    x[idx::Q] += 0.05 * r();
-    x[idx::R] += 0.3 * r();
-    for c in 0..4 {
-        x[idx::ZU + c] += 0.005 * r();
-        x[idx::WU + c] += 0.05 * r();
-        x[idx::OMEGA + c] *= 1.0 + 0.03 * r();
-        x[idx::KAPPA + c] += 0.03 * r();
-        x[idx::ALPHA + c] += 0.04 * r();
-        x[idx::AIR_W + c] += 0.002 * r();
-        x[idx::AIR_V + c] += 0.01 * r();
-    }
-    if case == 2 {
-        x[idx::ZU] += 0.15;
-    }
+    move_from_equilibrium(&mut x, case, rng);
     x
 }
 
@@ -235,6 +202,7 @@ fn declared() -> (BTreeSet<(usize, usize)>, Vec<usize>) {
 #[test]
 fn directional_derivatives_equal_central_differences_and_the_dependencies_are_the_sparsity() {
     let t = table();
+    fmi2::description::dependencies::<Chassis>().expect("the probes evaluate");
     let (declared, unknown_idx) = declared();
     assert!(!declared.is_empty());
     let unknown_vrs: Vec<u32> = unknown_idx.iter().map(|i| t[i - 1].vr).collect();

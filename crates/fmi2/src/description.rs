@@ -7,10 +7,8 @@ use crate::instance::settable;
 use crate::log::categories;
 use crate::model::{InstantiateContext, Model};
 use crate::variable::{Accessor, Causality, Initial, Variability, Variable};
-use std::any::TypeId;
 use std::collections::{HashMap, HashSet};
 use std::fmt::Write;
-use std::sync::{Mutex, OnceLock};
 
 /// The context start values are read with: no resources, so they cannot depend on files.
 pub fn start_context() -> InstantiateContext {
@@ -20,25 +18,13 @@ pub fn start_context() -> InstantiateContext {
     }
 }
 
-/// The GUID: FNV-1a 128 of the XML generated with an empty guid, as `{8-4-4-4-12}`.
-/// fmi2Instantiate compares the importer's GUID against this. Computed once per model
-/// type and process (the XML's `dependencies` come from probing the model, which takes
-/// tens of milliseconds); the 38 bytes it keeps are never freed.
+/// The GUID: FNV-1a 128 of the XML generated with an empty guid and without the
+/// `dependencies` attributes, as `{8-4-4-4-12}`. fmi2Instantiate compares the importer's
+/// GUID against this. The dependencies are left out because they come from probing the
+/// model (a tenth of a second), which every load of the library would repeat; they follow
+/// from the model's equations, whose variables, structure and version the hashed XML holds.
 pub fn guid<M: Model>() -> String {
-    static CACHE: OnceLock<Mutex<HashMap<TypeId, String>>> = OnceLock::new();
-    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    if let Some(g) = cache
-        .lock()
-        .ok()
-        .and_then(|c| c.get(&TypeId::of::<M>()).cloned())
-    {
-        return g;
-    }
-    let g = guid_string(fnv1a_128(xml::<M>("").as_bytes()));
-    if let Ok(mut c) = cache.lock() {
-        c.insert(TypeId::of::<M>(), g.clone());
-    }
-    g
+    guid_string(fnv1a_128(xml::<M>("", false).as_bytes()))
 }
 
 /// The continuous states: (row of `x`, row of `der(x)`) for each `der(x)` row of the
@@ -57,7 +43,7 @@ pub fn state_rows<M>(table: &[Variable<M>]) -> Vec<(usize, usize)> {
 
 /// The complete `modelDescription.xml`.
 pub fn model_description<M: Model>() -> String {
-    xml::<M>(&guid::<M>())
+    xml::<M>(&guid::<M>(), true)
 }
 
 /// XML-escapes text and attribute values.
@@ -210,7 +196,7 @@ pub fn dependencies<M: Model>() -> Result<HashMap<usize, Vec<usize>>, String> {
     Ok(deps)
 }
 
-fn xml<M: Model>(guid: &str) -> String {
+fn xml<M: Model>(guid: &str, with_dependencies: bool) -> String {
     let vars = M::variables();
     let start = M::new(&start_context());
     let states = state_rows(&vars);
@@ -220,7 +206,11 @@ fn xml<M: Model>(guid: &str) -> String {
         0
     };
     // A model without probes, or whose probing fails (its test says why), declares none.
-    let deps = dependencies::<M>().unwrap_or_default();
+    let deps = if with_dependencies {
+        dependencies::<M>().unwrap_or_default()
+    } else {
+        HashMap::new()
+    };
     let mut x = String::new();
     let e = escape;
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
