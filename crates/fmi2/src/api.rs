@@ -704,8 +704,7 @@ pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate
                     let stop_time = inst.core.stop_time;
                     inst.core = s.core.clone();
                     inst.core.stop_time = stop_time;
-                    // Derived values a state does not carry are computed again on demand.
-                    inst.core.stale = true;
+                    inst.restored();
                     fmi2OK
                 }
                 Err(status) => status,

@@ -206,8 +206,13 @@ fn xml<M: Model>(guid: &str, with_dependencies: bool) -> String {
         0
     };
     // A model without probes, or whose probing fails (its test says why), declares none.
+    // A setter that panics while probed (a test build's panic-injection input) leaves the
+    // dependencies out, like any other probing failure.
     let deps = if with_dependencies {
-        dependencies::<M>().unwrap_or_default()
+        std::panic::catch_unwind(dependencies::<M>)
+            .ok()
+            .and_then(Result::ok)
+            .unwrap_or_default()
     } else {
         HashMap::new()
     };

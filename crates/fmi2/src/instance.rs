@@ -763,6 +763,13 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// After fmi2SetFMUstate: what the state does not carry is computed again on demand,
+    /// and the restored time is the last event's (the integration goes on from there).
+    pub fn restored(&mut self) {
+        self.core.stale = true;
+        self.last_event_time = self.core.model.time();
+    }
+
     /// Number of continuous states (the table's `der(x)` rows).
     pub fn number_of_states(&self) -> usize {
         self.states.len()
