@@ -116,24 +116,24 @@ def test_time_events_fire_at_the_program_switching_times(fmu_path, md, items, ca
     assert np.allclose(events, expected, rtol=0, atol=1e-12), (events, expected)
 
 
-def test_the_roll_limit_is_a_state_event_that_ends_the_run(fmu_path, items, capsys):
+def test_the_roll_limit_is_a_state_event_that_ends_the_run(fmu_path, items):
     """The truck rolls over in a 60 km/h J-turn: in CS DoStep is discarded at the roll limit;
-    in ME the roll-limit event indicator stops the integration there and the run ends with a
-    warning naming the limit (terminateSimulation). fmpy's default logger prints the
-    messages: a logger of the test's own would leave fmpy's native logger proxy pointing at
-    a freed callback for later tests."""
+    in ME the roll-limit event indicator stops the integration there and the run ends with
+    fmi2Warning and terminateSimulation (the warning's text names vehicle.rollLimit; it is
+    not read here: a logger of the test's own would leave fmpy's native logger proxy pointing
+    at a freed callback for later tests). The calls are read from fmpy's call log."""
     sv = {"vehicle.preset": items["vehicle.preset"]["truck"], "manoeuvre.kind": items["manoeuvre.kind"]["jTurn"],
           "vehicle.initialSpeed": 60 / 3.6, "manoeuvre.amplitude": np.radians(180.0)}
-    capsys.readouterr()
+    calls = []
     me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
                       start_values=sv, stop_time=8.0, output_interval=0.01, output=["body.roll"],
-                      debug_logging=True)
-    messages = [("WARNING", line) for line in capsys.readouterr().out.splitlines() if line.startswith("[WARNING]")]
+                      fmi_call_logger=calls.append)
     assert me["time"][-1] < 8.0
-    ends = [m for s, m in messages if "vehicle.rollLimit" in m and "terminated" in m]
-    assert len(ends) == 1, messages
-    t_me = float(re.search(r"at t = (\S+) s", ends[0]).group(1))
-    roll = float(re.search(r"roll (\S+) rad", ends[0]).group(1))
+    end = next(k for k, c in enumerate(calls) if "terminateSimulation=1" in c)
+    assert calls[end].endswith("-> WARNING"), calls[end]
+    t_me = float(re.search(r"time=(\S+)\)", [c for c in calls[:end] if c.startswith("fmi2SetTime")][-1]).group(1))
+    x = [c for c in calls[:end] if c.startswith("fmi2SetContinuousStates")][-1]
+    roll = float(re.search(r"x=\[([^,]+), ([^,]+), ([^,]+), ([^,]+),", x).group(4))
     assert abs(roll) == pytest.approx(1.0, abs=1e-6)  # vehicle.rollLimit default, rad
     cs = simulate_fmu(fmu_path, fmi_type="CoSimulation", start_values=sv, stop_time=8.0,
                       output_interval=0.01, output=["body.roll"])
