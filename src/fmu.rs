@@ -7,7 +7,7 @@ use crate::simulation::{InitError, Simulation};
 use crate::{table, units};
 use fmi2::finite::first_non_finite;
 use fmi2::model::{
-    DefaultExperiment, InstantiateContext, Log, LogLevel, Model, SetRecord, StepError,
+    DefaultExperiment, EventUpdate, InstantiateContext, Log, LogLevel, Model, SetRecord, StepError,
 };
 use fmi2::variable::{EnumType, Unit, Variable};
 use std::path::Path;
@@ -132,6 +132,112 @@ impl Model for Chassis {
             return Err(format!("tyre rig input {m} is not finite"));
         }
         self.sim.check_restored(initialised)
+    }
+
+    // ---- Model Exchange (src/exchange.rs) ----
+
+    const MODEL_EXCHANGE: bool = true;
+
+    fn number_of_event_indicators() -> usize {
+        crate::exchange::EVENT_INDICATORS
+    }
+
+    fn start_model_exchange(&mut self, _log: &mut dyn Log) -> Result<(), String> {
+        self.sim.start_exchange();
+        Ok(())
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(self.sim.vehicle.state());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.sim.vehicle.set_state(x)
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.sim.set_time(t);
+    }
+
+    fn refresh(&mut self) {
+        self.sim.refresh();
+    }
+
+    fn derivatives(&self, dx: &mut [f64]) -> Result<(), StepError> {
+        let d = self.sim.vehicle.derivative();
+        if d.len() != dx.len() {
+            return Err(StepError::Error(format!(
+                "the vehicle has {} derivatives, {} asked for",
+                d.len(),
+                dx.len()
+            )));
+        }
+        if let Some(k) = d.iter().position(|v| !v.is_finite()) {
+            return Err(StepError::Discard {
+                last_time: self.sim.time(),
+                reason: format!("derivative {k} of the state is {} (not finite)", d[k]),
+                terminate: false,
+            });
+        }
+        dx.copy_from_slice(d);
+        Ok(())
+    }
+
+    fn event_indicators(&self, z: &mut [f64]) {
+        crate::exchange::event_indicators(self, z);
+    }
+
+    /// The programs and monitors take the event like a completed step (a validity limit
+    /// reached ends the run there), and the next switch of a program is the next time event.
+    fn event_update(&mut self, log: &mut dyn Log) -> Result<EventUpdate, StepError> {
+        if let Some(done) = self.exchange_step(log)? {
+            return Ok(done);
+        }
+        Ok(EventUpdate {
+            next_event_time: self.sim.program.next_switch_after(self.sim.time()),
+            ..EventUpdate::default()
+        })
+    }
+
+    fn completed_integrator_step(&mut self, log: &mut dyn Log) -> Result<bool, StepError> {
+        Ok(self.exchange_step(log)?.is_some())
+    }
+
+    fn structure_probes() -> Vec<Self> {
+        crate::exchange::structure_probes()
+    }
+}
+
+impl Chassis {
+    /// [`crate::simulation::Simulation::exchange_step`]; a validity limit reached (the roll
+    /// or pitch limit a state event found, to within a micro-radian, or any limit the state
+    /// went beyond) ends the run with fmi2Warning and the reason: `Some` terminate. A
+    /// non-finite state: fmi2Discard.
+    fn exchange_step(&mut self, log: &mut dyn Log) -> Result<Option<EventUpdate>, StepError> {
+        let ended = EventUpdate {
+            terminate_simulation: true,
+            ..EventUpdate::default()
+        };
+        if let Some(why) = crate::exchange::limit_reached(self) {
+            log.log(LogLevel::Warning, "logModel", &why);
+            return Ok(Some(ended));
+        }
+        match self.sim.exchange_step() {
+            Ok(()) => Ok(None),
+            Err(e) if e.limit_name().is_some() => {
+                log.log(
+                    LogLevel::Warning,
+                    "logModel",
+                    &format!("{e}: the model's validity ends there, simulation terminated"),
+                );
+                Ok(Some(ended))
+            }
+            Err(e) => Err(StepError::Discard {
+                last_time: self.sim.time(),
+                reason: e.to_string(),
+                terminate: true,
+            }),
+        }
     }
 }
 

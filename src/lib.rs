@@ -1,5 +1,5 @@
-//! Chassis.fmu: the vehicle model of the `vehicle` crate behind the generic FMI 2.0
-//! Co-Simulation layer of the `fmi2` crate.
+//! Chassis.fmu: the vehicle model of the `vehicle` crate behind the generic FMI 2.0 layer
+//! of the `fmi2` crate, as Co-Simulation and as Model Exchange.
 //!
 //! - `chassis`: the model's data, the vehicle with its programs and the FMU's setup.
 //! - `fmu`: maps FMI calls onto the vehicle (no physics, no C types).
@@ -9,9 +9,12 @@
 //!   with the stability monitors (no FMI types).
 //! - `tyre_rig`: the front tyre's law at set load and slips, for tyre curves through FMI.
 //! - `units`: unit definitions used by the table.
+//! - `exchange`: Model Exchange: the continuous states and their derivatives as variables,
+//!   the event indicators, the probes of the ModelStructure dependencies.
 //! - the exported C API: `fmi2::export!(Chassis)`, every FMI function of the generic layer.
 
 mod chassis;
+pub mod exchange;
 mod fmu;
 pub mod setup;
 pub mod simulation;

@@ -28,6 +28,7 @@
 //! | 21000-21999 | per-corner outputs | `outputs.rs` |
 //! | 22000-22999 | per-axle outputs | `outputs.rs` |
 //! | 23000-23999 | monitors | `monitors.rs` |
+//! | 30000-30039, 30100-30139 | continuous states and their derivatives | `../exchange.rs` |
 //! | 90000- | test-only variables | `mod.rs` |
 //!
 //! Signs and axes are ISO 8855 (x forward, y left, z up; positive roll = right side down,
@@ -313,6 +314,7 @@ pub fn variables() -> Vec<Variable<M>> {
     t.extend(outputs::corner_rows());
     t.extend(setup::rows());
     t.extend(crate::tyre_rig::rows());
+    t.extend(crate::exchange::rows());
     #[cfg(feature = "panic-test")]
     t.push(input(
         90000,

@@ -7,7 +7,7 @@ use crate::instance::settable;
 use crate::log::categories;
 use crate::model::{InstantiateContext, Model};
 use crate::variable::{Accessor, Causality, Initial, Variability, Variable};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::fmt::Write;
 
 /// The context start values are read with: no resources, so they cannot depend on files.
@@ -18,10 +18,14 @@ pub fn start_context() -> InstantiateContext {
     }
 }
 
-/// The GUID of the variable table: FNV-1a 128 of the XML generated with an empty guid, as
-/// `{8-4-4-4-12}`. It is the one [`model_description`] writes.
+/// The GUID of the variable table: FNV-1a 128 of the XML generated with an empty guid and
+/// without the `dependencies` attributes, as `{8-4-4-4-12}`. It is the one
+/// [`model_description`] writes. The dependencies are left out because they come from
+/// probing the model (a tenth of a second), which a model without an embedded GUID would
+/// repeat on every load; they follow from the model's equations, whose variables, structure
+/// and version the hashed XML holds.
 pub fn table_guid<M: Model>() -> String {
-    guid_hash(&xml::<M>(""))
+    guid_hash(&xml::<M>("", false))
 }
 
 /// The GUID fmi2Instantiate compares the importer's against: [`Model::GUID`] when the model
@@ -32,24 +36,45 @@ pub fn guid<M: Model>() -> String {
 }
 
 /// The GUID of a `modelDescription.xml` that [`model_description`] wrote: its `guid`
-/// attribute emptied, then hashed as [`table_guid`] does, so a build script can embed the
-/// GUID of the committed XML ([`Model::GUID`]) without the variable table. `None` when the
-/// text has no `guid` attribute on `fmiModelDescription`.
+/// attribute emptied and its `dependencies` attributes dropped, then hashed as
+/// [`table_guid`] does, so a build script can embed the GUID of the committed XML
+/// ([`Model::GUID`]) without the variable table. `None` when the text has no `guid`
+/// attribute on `fmiModelDescription`.
 pub fn guid_of_model_description(xml: &str) -> Option<String> {
     const ATTRIBUTE: &str = " guid=\"";
+    const DEPENDENCIES: &str = " dependencies=\"";
     let root = xml.find("<fmiModelDescription ")?;
     let value = root + xml[root..].find(ATTRIBUTE)? + ATTRIBUTE.len();
     let end = value + xml[value..].find('"')?;
-    Some(guid_hash(&format!("{}{}", &xml[..value], &xml[end..])))
+    let mut text = format!("{}{}", &xml[..value], &xml[end..]);
+    while let Some(at) = text.find(DEPENDENCIES) {
+        let close = at + DEPENDENCIES.len() + text[at + DEPENDENCIES.len()..].find('"')?;
+        text.replace_range(at..=close, "");
+    }
+    Some(guid_hash(&text))
 }
 
 fn guid_hash(xml_without_guid: &str) -> String {
     guid_string(fnv1a_128(xml_without_guid.as_bytes()))
 }
 
+/// The continuous states: (row of `x`, row of `der(x)`) for each `der(x)` row of the
+/// table whose `x` is a row too, in the order of the `der(x)` rows (the state order).
+pub fn state_rows<M>(table: &[Variable<M>]) -> Vec<(usize, usize)> {
+    table
+        .iter()
+        .enumerate()
+        .filter_map(|(d, v)| {
+            let x = v.name.strip_prefix("der(")?.strip_suffix(')')?;
+            let s = table.iter().position(|w| w.name == x)?;
+            Some((s, d))
+        })
+        .collect()
+}
+
 /// The complete `modelDescription.xml`.
 pub fn model_description<M: Model>() -> String {
-    xml::<M>(&table_guid::<M>())
+    xml::<M>(&table_guid::<M>(), true)
 }
 
 /// XML-escapes text and attribute values.
@@ -139,6 +164,8 @@ pub fn outputs<M: Model>() -> Vec<usize> {
         .collect()
 }
 
+/// Outputs with initial approx/calculated, calculated parameters, and the continuous
+/// states and derivatives with initial approx/calculated (FMI 2.0 section 2.2.8).
 pub fn initial_unknowns<M: Model>() -> Vec<usize> {
     let calculated = |v: &Variable<M>| {
         matches!(
@@ -146,26 +173,86 @@ pub fn initial_unknowns<M: Model>() -> Vec<usize> {
             Some(Initial::Approx | Initial::Calculated)
         )
     };
-    M::variables()
-        .iter()
+    let vars = M::variables();
+    let states = state_rows(&vars);
+    let is_state = |k: usize| states.iter().any(|(s, d)| *s == k || *d == k);
+    vars.iter()
         .enumerate()
-        .filter(|(_, v)| {
+        .filter(|(k, v)| {
             (v.causality == Causality::Output && calculated(v))
                 || v.causality == Causality::CalculatedParameter
+                || (is_state(*k) && calculated(v))
         })
         .map(|(k, _)| k + 1)
         .collect()
 }
 
-fn xml<M: Model>(guid: &str) -> String {
+/// 1-based indices of the `der(x)` rows (ModelStructure/Derivatives), in state order.
+pub fn derivatives<M: Model>() -> Vec<usize> {
+    state_rows(&M::variables())
+        .iter()
+        .map(|(_, d)| d + 1)
+        .collect()
+}
+
+/// The `dependencies` of each unknown of Outputs and Derivatives, as 1-based indices of
+/// the knowns (continuous states and continuous Real inputs), probed from the model (see
+/// [`crate::jacobian`]); None for every unknown when the model gives no probes, and for
+/// non-Real outputs (each may then depend on every known).
+pub fn dependencies<M: Model>() -> Result<HashMap<usize, Vec<usize>>, String> {
+    let probes = M::structure_probes();
+    let mut deps = HashMap::new();
+    if probes.is_empty() {
+        return Ok(deps);
+    }
+    let table = M::variables();
+    let known_rows = crate::jacobian::structure_knowns(&table);
+    let unknowns: Vec<usize> = outputs::<M>()
+        .into_iter()
+        .chain(derivatives::<M>())
+        .map(|k| k - 1)
+        .filter(|r| matches!(table[*r].accessor, Accessor::Real { .. }))
+        .collect();
+    let pattern = crate::jacobian::sparsity(&probes, &table, &known_rows, &unknowns)?;
+    for (u, row) in unknowns.iter().zip(pattern) {
+        let mut on: Vec<usize> = known_rows
+            .iter()
+            .zip(row)
+            .filter(|(_, nz)| *nz)
+            .map(|(k, _)| k + 1)
+            .collect();
+        on.sort_unstable();
+        deps.insert(u + 1, on);
+    }
+    Ok(deps)
+}
+
+fn xml<M: Model>(guid: &str, with_dependencies: bool) -> String {
     let vars = M::variables();
     let start = M::new(&start_context());
+    let states = state_rows(&vars);
+    let n_indicators = if M::MODEL_EXCHANGE {
+        M::number_of_event_indicators()
+    } else {
+        0
+    };
+    // A model without probes, or whose probing fails (its test says why), declares none.
+    // A setter that panics while probed (a test build's panic-injection input) leaves the
+    // dependencies out, like any other probing failure.
+    let deps = if with_dependencies {
+        std::panic::catch_unwind(dependencies::<M>)
+            .ok()
+            .and_then(Result::ok)
+            .unwrap_or_default()
+    } else {
+        HashMap::new()
+    };
     let mut x = String::new();
     let e = escape;
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" generationTool="{}" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" generationTool="{}" variableNamingConvention="structured" numberOfEventIndicators="{n_indicators}">"#,
         e(M::MODEL_NAME),
         e(guid),
         e(M::DESCRIPTION),
@@ -173,9 +260,18 @@ fn xml<M: Model>(guid: &str) -> String {
         e(M::VERSION),
         e(concat!("fmi2 crate (Rust) ", env!("CARGO_PKG_VERSION"))),
     );
+    // Directional derivatives come with Model Exchange: both need the model's refresh.
+    let dd = M::MODEL_EXCHANGE;
+    if M::MODEL_EXCHANGE {
+        let _ = writeln!(
+            x,
+            r#"  <ModelExchange modelIdentifier="{}" completedIntegratorStepNotNeeded="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>"#,
+            e(M::MODEL_IDENTIFIER)
+        );
+    }
     let _ = writeln!(
         x,
-        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>"#,
+        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="{dd}"/>"#,
         e(M::MODEL_IDENTIFIER)
     );
 
@@ -307,6 +403,9 @@ fn xml<M: Model>(guid: &str) -> String {
         if v.has_start() {
             let _ = write!(x, r#" start="{}""#, start_text(v, &start));
         }
+        if let Some((s, _)) = states.iter().find(|(_, d)| *d == k) {
+            let _ = write!(x, r#" derivative="{}""#, s + 1);
+        }
         x.push_str("/>\n    </ScalarVariable>\n");
     }
     x.push_str("  </ModelVariables>\n");
@@ -314,16 +413,30 @@ fn xml<M: Model>(guid: &str) -> String {
     x.push_str("  <ModelStructure>\n");
     for (element, list) in [
         ("Outputs", outputs::<M>()),
+        ("Derivatives", derivatives::<M>()),
         ("InitialUnknowns", initial_unknowns::<M>()),
     ] {
         if list.is_empty() {
             continue;
         }
-        // No `dependencies` attribute: each unknown may depend on every known, which is
-        // always correct for this model-agnostic layer.
+        // Outputs and Derivatives carry the probed `dependencies`; without them (and for
+        // InitialUnknowns, whose knowns are the parameters) each unknown may depend on
+        // every known, which is always correct.
         let _ = writeln!(x, "    <{element}>");
         for index in list {
-            let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
+            match deps.get(&index).filter(|_| element != "InitialUnknowns") {
+                Some(on) => {
+                    let list: Vec<String> = on.iter().map(|k| k.to_string()).collect();
+                    let _ = writeln!(
+                        x,
+                        r#"      <Unknown index="{index}" dependencies="{}"/>"#,
+                        list.join(" ")
+                    );
+                }
+                None => {
+                    let _ = writeln!(x, r#"      <Unknown index="{index}"/>"#);
+                }
+            }
         }
         let _ = writeln!(x, "    </{element}>");
     }

@@ -1,5 +1,7 @@
-//! The FMI 2.0 Co-Simulation C functions, written once for any model `M`: each forwards to
-//! the generic [`crate::api`]. The Model Exchange-only functions are not exported.
+//! The FMI 2.0 C functions of both interfaces (Co-Simulation, then the ten of Model
+//! Exchange), written once for any model `M`: each forwards to the generic [`crate::api`].
+//! A model without Model Exchange refuses fmi2ModelExchange at fmi2Instantiate, so its ME
+//! functions are never reached with an instance.
 //!
 //! This file is not a module of the crate. It is the single source of two generated files
 //! (build.rs): the body of the [`crate::export!`] macro, where `M` is the model named by
@@ -9,8 +11,8 @@
 
 use crate::api;
 use crate::types::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer,
-    fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,
+    fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
 };
 use std::ffi::c_char;
 
@@ -343,4 +345,91 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe { api::fmi2GetStringStatus::<M>(c, s, value) }
+}
+
+// ---- Model Exchange ----
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    unsafe { api::fmi2SetTime::<M>(c, time) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2SetContinuousStates::<M>(c, x, nx) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    unsafe { api::fmi2EnterEventMode::<M>(c) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    fmi2eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    unsafe { api::fmi2NewDiscreteStates::<M>(c, fmi2eventInfo) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    unsafe { api::fmi2EnterContinuousTimeMode::<M>(c) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        api::fmi2CompletedIntegratorStep::<M>(
+            c,
+            noSetFMUStatePriorToCurrentPoint,
+            enterEventMode,
+            terminateSimulation,
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2GetDerivatives::<M>(c, derivatives, nx) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    eventIndicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2GetEventIndicators::<M>(c, eventIndicators, ni) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2GetContinuousStates::<M>(c, x, nx) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe { api::fmi2GetNominalsOfContinuousStates::<M>(c, x_nominal, nx) }
 }

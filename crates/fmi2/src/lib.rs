@@ -1,4 +1,4 @@
-//! Generic FMI 2.0 Co-Simulation layer.
+//! Generic FMI 2.0 layer: Co-Simulation, and Model Exchange for a model that provides it.
 //!
 //! A model implements [`model::Model`] and declares its variables in one table of
 //! [`variable::Variable`] rows; this crate provides everything else: the state machine,
@@ -7,7 +7,8 @@
 //!
 //! - [`api`]: the C API, generic over the model (an FMU forwards its exports here);
 //! - [`description`]: `modelDescription.xml`, GUID, table checks, variable reference page;
-//! - [`instance`]: the state machine and checks in safe Rust;
+//! - [`instance`]: the state machine (both interfaces) and checks in safe Rust;
+//! - [`jacobian`]: directional derivatives and the ModelStructure sparsity;
 //! - [`types`]: the C types with the standard's names.
 //!
 //! # Wrapping a model
@@ -39,6 +40,7 @@ pub mod description;
 pub mod finite;
 mod hash;
 pub mod instance;
+pub mod jacobian;
 pub mod log;
 pub mod model;
 pub mod state;

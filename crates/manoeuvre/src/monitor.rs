@@ -280,7 +280,10 @@ impl AfterStart {
             Some((t0, x0)) if t0 >= self.start => Some((t0, x0)),
             Some((t0, x0)) if s.t > t0 => {
                 let f = (self.start - t0) / (s.t - t0);
-                Some((self.start, std::array::from_fn(|k| x0[k] + f * (x[k] - x0[k]))))
+                Some((
+                    self.start,
+                    std::array::from_fn(|k| x0[k] + f * (x[k] - x0[k])),
+                ))
             }
             _ => None,
         };

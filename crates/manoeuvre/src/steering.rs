@@ -50,7 +50,9 @@ pub enum SteeringKind {
     /// NHTSA J-turn (Forkenbrock 2002): to `amplitude` at `rate` (NHTSA: 1000 deg/s, 8 times
     /// the steering-wheel angle for 0.3 g), hold `hold_time`, back to zero at `rate`.
     /// Distinct from [`SteeringKind::JTurn`], the truck paper's exponential.
-    #[strum(message = "NHTSA J-turn: to A at manoeuvre.rate, hold manoeuvre.holdTime, back to zero")]
+    #[strum(
+        message = "NHTSA J-turn: to A at manoeuvre.rate, hold manoeuvre.holdTime, back to zero"
+    )]
     NhtsaJTurn = 8,
     /// ISO 7401 pulse steer: a triangular pulse from zero to `amplitude` and back to zero
     /// over `pulse_duration` (ISO 7401: 0.3-0.5 s).
@@ -216,6 +218,43 @@ impl SteeringParams {
                 SteeringKind::NhtsaJTurn => 2.0 * t_a + self.hold_time + 1.0,
                 SteeringKind::Pulse => self.pulse_duration + SETTLE,
             }
+    }
+
+    /// The times at which the program's angle or its rate jumps (start, ends of ramps and
+    /// dwells), absolute, in increasing order: time events for an importer's integrator.
+    /// `state`: the fishhook's roll-rate dwell, once it ended.
+    pub fn switch_times(&self, state: &SteeringState) -> Vec<f64> {
+        let t0 = self.start_time;
+        let t_a = self.amplitude.abs() / self.rate;
+        let mut t = match self.kind {
+            SteeringKind::External => vec![],
+            SteeringKind::Step | SteeringKind::Ramp => vec![0.0, t_a],
+            SteeringKind::JTurn => vec![0.0],
+            SteeringKind::Fishhook => {
+                let dwell_end = state.dwell_end.unwrap_or(t_a + self.dwell_time);
+                let down_end = dwell_end + 2.0 * t_a;
+                let hold_end = down_end + self.hold_time;
+                vec![0.0, t_a, dwell_end, down_end, hold_end, hold_end + t_a]
+            }
+            SteeringKind::SineWithDwell => {
+                let period = 1.0 / self.frequency;
+                vec![
+                    0.0,
+                    0.75 * period,
+                    0.75 * period + self.dwell_time,
+                    period + self.dwell_time,
+                ]
+            }
+            SteeringKind::SineSweep | SteeringKind::RandomSteer => vec![0.0, self.sweep_duration],
+            SteeringKind::NhtsaJTurn => {
+                vec![0.0, t_a, t_a + self.hold_time, 2.0 * t_a + self.hold_time]
+            }
+            SteeringKind::Pulse => vec![0.0, 0.5 * self.pulse_duration, self.pulse_duration],
+        };
+        for x in &mut t {
+            *x += t0;
+        }
+        t
     }
 
     /// Time from the program start at which the steering is complete (the "completion of

@@ -337,7 +337,11 @@ fn after_start_peak_and_rms_are_those_of_the_signal_from_the_start() {
     let t_end = n as f64 * h;
     let int_sin2 = |t: f64| t / 2.0 - (2.0 * w * t).sin() / (4.0 * w);
     let rms = (amp * amp * (int_sin2(t_end) - int_sin2(start)) / (t_end - start)).sqrt();
-    assert!((m.duration - (t_end - start)).abs() < 1e-12, "{}", m.duration);
+    assert!(
+        (m.duration - (t_end - start)).abs() < 1e-12,
+        "{}",
+        m.duration
+    );
     assert!((m.rms(0) / rms - 1.0).abs() < 1e-4, "{} {rms}", m.rms(0));
     assert!(m.peak[0] <= amp && m.peak[0] > amp * 0.999, "{}", m.peak[0]);
     // The roll before the start (up to 8.2 rad) is not counted; a constant signal has RMS
