@@ -2671,10 +2671,10 @@
       <Unknown index="458" dependencies="382"/>
       <Unknown index="459" dependencies="383"/>
       <Unknown index="460" dependencies="63 384 385 386 506 518 522 530 534"/>
-      <Unknown index="498" dependencies="494"/>
-      <Unknown index="499" dependencies="495 496"/>
-      <Unknown index="500" dependencies="495 496"/>
-      <Unknown index="502" dependencies="493"/>
+      <Unknown index="498" dependencies="493 494 495 496"/>
+      <Unknown index="499" dependencies="493 494 495 496"/>
+      <Unknown index="500" dependencies="493 494 495 496"/>
+      <Unknown index="502" dependencies="493 494 495 496"/>
     </Outputs>
     <Derivatives>
       <Unknown index="543" dependencies="506 507 508 509 510 511"/>

@@ -486,6 +486,13 @@ pub fn structure_probes() -> Vec<M> {
                 e.damper_scale[c] = 1.0 + 0.1 * r();
                 e.active_force[c] = 100.0 * r();
             }
+            // The tyre rig's inputs off their zero slips, so its outputs depend on each.
+            let rig = &mut m.tyre_rig;
+            rig.fz = 4000.0 + 500.0 * r();
+            rig.kappa = 0.05 * r();
+            rig.alpha = 0.05 * r();
+            rig.gamma = 0.02 * r();
+            rig.vx = 20.0 + 2.0 * r();
             if m.sim.vehicle.set_state(&x).is_ok() {
                 m.sim.start_exchange();
                 m.refresh();

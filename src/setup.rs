@@ -379,12 +379,7 @@ pub fn prepare<M: Configurable>(
         return fail(log, problems);
     }
     if let Some(tolerance) = m.tolerance() {
-        apply_tolerance(
-            work.params_mut(),
-            tolerance,
-            user_set("solver.rtol"),
-            log,
-        );
+        apply_tolerance(work.params_mut(), tolerance, user_set("solver.rtol"), log);
     }
     // Whether the user or the vehicle file chose each axle's law (then a .tir file must not
     // override it).

@@ -15,12 +15,12 @@ mod common;
 
 use chassis::exchange::{move_from_equilibrium, Lcg};
 use chassis::Chassis;
+use common::{enum_value, row, table};
 use fmi2::api;
 use fmi2::log::MemorySink;
 use fmi2::types::fmi2Status::*;
 use fmi2::types::*;
 use fmi2::variable::{Accessor, Causality, Variability};
-use common::{enum_value, row, table};
 use std::collections::BTreeSet;
 
 struct Me {
@@ -109,6 +109,12 @@ fn instance(preset: &str, front_air: bool, case: usize, rng: &mut Lcg) -> Me {
             "heightRate" => 0.05 * r(),
             "frictionScale" | "damperScale" => 1.0 + 0.1 * r(),
             "activeForce" => 100.0 * r(),
+            // The tyre rig (tyreRig.*), off its zero slips.
+            "Fz" => 4000.0 + 500.0 * r(),
+            "slipRatio" => 0.05 * r(),
+            "slipAngle" => 0.05 * r(),
+            "camber" => 0.02 * r(),
+            "speed" => 20.0 + 2.0 * r(),
             other => panic!("no test value for the input {other}"),
         };
         me.set_real(v, x);
