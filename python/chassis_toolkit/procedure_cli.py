@@ -30,7 +30,7 @@ DEFAULT_SPEED = {"j266": "50 mph", "fmvss126": "80 km/h", "split-mu": "100 km/h"
 
 def cmd_procedure(a: argparse.Namespace) -> None:
     from . import procedures as p
-    from .cli import _fmu_params, _out, _stem, _vehicle
+    from .cli_args import _fmu_params, _out, _stem, _vehicle
     if a.name not in PROCEDURES:
         raise ToolkitError(f"unknown procedure '{a.name}' (available: {', '.join(PROCEDURES)})")
     for opt in ("speed", "gvwr", "direction", "surface", "friction", "radius", "ay", "decelerations", "friction_high",

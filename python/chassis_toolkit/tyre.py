@@ -203,7 +203,7 @@ def plot(c: TyreCurves, path):
 
 
 def cmd_tyre(a):
-    from .cli import _fmu_params, _out
+    from .cli_args import _fmu_params, _out
     from .report import atomic, write_json
 
     fmu = ChassisFMU(a.fmu)

@@ -14,7 +14,7 @@ FILE_SUFFIXES = (".json", ".csv", ".tir", ".md", ".py", ".rs", ".png", ".toml", 
 
 
 def _candidates(text, groups):
-    name = re.compile(r"(?<![\w./$-])((?:%s)(?:\.%s)+)(?![\w(])" % ("|".join(groups), SEGMENT))
+    name = re.compile(r"(?<![\w./$-])((?:%s)(?:\.%s)+)(?![\w(])" % ("|".join(map(re.escape, groups)), SEGMENT))
     for quoted in QUOTED.finditer(text):
         inner = quoted.group(1) if quoted.group(1) is not None else quoted.group(2)
         for m in name.finditer(inner):
@@ -36,22 +36,36 @@ def _matcher(n):
     return re.compile("".join(out) + r"(\[\d+\])?(\..*)?$")
 
 
-def unknown_names(names, files):
-    groups = sorted({n.split(".")[0] for n in names if "." in n})
+def unknown_names(names, files, group_names=None):
+    """The mentions in `files` of names whose first segment is a group of `group_names`
+    (default `names`) that are not in `names`. `der(x)` names are checked through their
+    `x`, which is a variable itself."""
+    groups = sorted({n.split(".")[0] for n in (group_names or names) if "." in n and "(" not in n})
     bad = {}
     for f in files:
         for k, line in enumerate(f.read_text().splitlines(), 1):
             for n in _candidates(line, groups):
                 if n in names or any(_matcher(n).match(x) for x in names):
                     continue
+                # The stem of names built by concatenation (`monitor.afterStart.maxAbs` +
+                # `Ay`): some variable continues it with a capital.
+                if any(x.startswith(n) and x[len(n):][:1].isupper() for x in names):
+                    continue
                 bad.setdefault(n, []).append(f"{f.relative_to(ROOT)}:{k}")
     return bad
 
 
 def test_every_mentioned_variable_exists(variables):
+    from fmpy import read_model_description
     files = [p for pattern in SOURCES for p in sorted(ROOT.glob(pattern))]
     assert len(files) > 50
-    bad = unknown_names(set(variables), files)
+    # The controller FMUs' variables too: the docs and the toolkit name them beside Chassis's.
+    names = set(variables)
+    for xml in sorted((ROOT / "modelDescription").glob("*.xml")):
+        names |= {v.name for v in read_model_description(str(xml)).modelVariables}
+    # Mentions are looked for in Chassis's groups (the controllers' `path.`, `esc.` would
+    # catch Python attributes); a mention may name a variable of any of the FMUs.
+    bad = unknown_names(names, files, set(variables))
     assert not bad, "names that are not variables: " + "; ".join(f"{n} ({', '.join(w[:3])})" for n, w in sorted(bad.items()))
 
 

@@ -124,7 +124,9 @@ def dll_exports_and_imports(path):
 def test_dll_exports_what_the_so_exports_and_imports_only_windows(unpacked):
     exports, imports = dll_exports_and_imports(unpacked / WINDOWS)
     so_exports = {m for m in re.findall(r"\s(fmi2\w+)\s*$", objdump("-T", unpacked / LINUX), re.M)}
-    assert len(so_exports) == 34 and exports == so_exports
+    # Every function of FMI 2.0 (fmi2Functions.h: the common, Model Exchange and Co-Simulation
+    # ones), in both binaries.
+    assert len(so_exports) == 44 and exports == so_exports
     unexpected = {d for d in imports if d not in WINDOWS_SYSTEM_DLLS and not d.startswith("api-ms-win-")}
     assert not unexpected, f"the DLL needs non-system DLLs: {unexpected}"
 
