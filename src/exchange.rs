@@ -292,7 +292,10 @@ macro_rules! getters {
     };
 }
 
-const GETTERS: [(fn(&M) -> f64, fn(&M) -> f64); N_STATES] = getters!(
+/// A state's value and its derivative's, read from the model.
+type StateGetters = (fn(&M) -> f64, fn(&M) -> f64);
+
+const GETTERS: [StateGetters; N_STATES] = getters!(
     0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19
     20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39
 );
@@ -378,7 +381,7 @@ pub fn limit_reached(m: &M) -> Option<String> {
 /// air-spring pipes; `case` 2 also lifts the front-left wheel off the ground (what acts only
 /// in contact drops out, what acts only in the air shows).
 pub fn move_from_equilibrium(x: &mut [f64], case: usize, rng: &mut Lcg) {
-    let mut r = || rng.next();
+    let mut r = || rng.next_value();
     x[idx::ROLL] += 0.02 * r();
     x[idx::PITCH] += 0.01 * r();
     x[idx::YAW] += 0.3 * r();
@@ -414,7 +417,7 @@ impl Log for Quiet {
 pub struct Lcg(pub u64);
 
 impl Lcg {
-    pub fn next(&mut self) -> f64 {
+    pub fn next_value(&mut self) -> f64 {
         self.0 = self
             .0
             .wrapping_mul(6364136223846793005)
@@ -472,7 +475,7 @@ pub fn structure_probes() -> Vec<M> {
             let mut m = base.clone();
             let mut x = m.sim.vehicle.state().to_vec();
             move_from_equilibrium(&mut x, case, &mut rng);
-            let mut r = || rng.next();
+            let mut r = || rng.next_value();
             let e = &mut m.sim.external;
             e.steering_wheel_angle = 0.5 * r();
             e.rear_steer_angle = 0.01 * r();

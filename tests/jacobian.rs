@@ -97,7 +97,7 @@ fn instance(preset: &str, front_air: bool, case: usize, rng: &mut Lcg) -> Me {
     me.set_int("vehicle.preset", enum_value("vehicle.preset", preset));
     me.set_real("vehicle.initialSpeed", 20.0);
     for v in inputs() {
-        let mut r = || rng.next();
+        let mut r = || rng.next_value();
         let x = match v.rsplit('.').next().unwrap() {
             "steeringWheelAngle" => 0.5 * r(),
             "rearAngle" => 0.01 * r(),
@@ -222,7 +222,7 @@ fn directional_derivatives_equal_central_differences_and_the_dependencies_are_th
         .map(|n| t.iter().position(|v| v.name == *n).unwrap() + 1)
         .collect();
 
-    let mut rng = Lcg(0x7e57_0f_d1ff_0002);
+    let mut rng = Lcg(0x7e_570f_d1ff_0002);
     let mut seen = BTreeSet::new();
     let mut worst = (0.0, String::new());
     let mut points = 0;
@@ -241,6 +241,8 @@ fn directional_derivatives_equal_central_differences_and_the_dependencies_are_th
             me.set_states(&x);
             points += 1;
             let f0 = me.reals(&unknown_vrs);
+            // (row, step, the unknowns at the known moved by a given amount)
+            #[allow(clippy::type_complexity)]
             let mut columns: Vec<(usize, f64, Box<dyn Fn(f64) -> Vec<f64> + '_>)> = Vec::new();
             let vrs = &unknown_vrs;
             for (j, k) in state_idx.iter().enumerate() {

@@ -67,7 +67,9 @@ macro_rules! axle_rows {
 
 /// The String parameter naming axle `k`'s `.tir` file.
 fn tir_file_row(vr: u32, name: &'static str, k: usize) -> Variable<M> {
-    let (get, set): (fn(&M) -> &str, fn(&mut M, &str) -> Result<(), String>) = if k == 0 {
+    type Get = fn(&M) -> &str;
+    type Set = fn(&mut M, &str) -> Result<(), String>;
+    let (get, set): (Get, Set) = if k == 0 {
         (
             |m| m.setup.tir_file[0].as_str(),
             |m, v| {

@@ -43,6 +43,9 @@ impl Osc {
     }
 }
 
+/// A Real setter of the oscillator's table.
+type OscSetter = fn(&mut Osc, f64) -> Result<(), String>;
+
 fn row(
     vr: u32,
     name: &'static str,
@@ -50,7 +53,7 @@ fn row(
     variability: Variability,
     initial: Option<Initial>,
     get: fn(&Osc) -> f64,
-    set: Option<fn(&mut Osc, f64) -> Result<(), String>>,
+    set: Option<OscSetter>,
 ) -> Variable<Osc> {
     Variable {
         vr,
@@ -482,7 +485,7 @@ fn the_state_event_at_the_limit_ends_the_run_with_a_warning() {
         t_end >= t_cross && t_end < t_cross + 1e-3 + 1e-9,
         "ended at {t_end}, crossing at {t_cross}"
     );
-    assert!(x_end >= 0.9 && x_end < 0.91, "x = {x_end} at {t_end}");
+    assert!((0.9..0.91).contains(&x_end), "x = {x_end} at {t_end}");
     assert!(i
         .log
         .records()

@@ -295,8 +295,8 @@ impl AfterStart {
             }
             self.duration += dt;
         }
-        for k in 0..AFTER_START_SIGNALS {
-            self.peak[k] = self.peak[k].max(x[k].abs());
+        for (peak, xk) in self.peak.iter_mut().zip(x.iter()) {
+            *peak = peak.max(xk.abs());
         }
     }
 

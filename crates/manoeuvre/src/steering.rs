@@ -109,10 +109,10 @@ pub struct SteeringParams {
     pub sweep_end_frequency: f64,
     /// Sweep duration, s `manoeuvre.sweepDuration`. Default 20.
     pub sweep_duration: f64,
-    /// ISO 7401 pulse duration, base of the triangle, s [`manoeuvre.pulseDuration`].
+    /// ISO 7401 pulse duration, base of the triangle, s `manoeuvre.pulseDuration`.
     /// Default 0.4 (ISO 7401: 0.3-0.5 s).
     pub pulse_duration: f64,
-    /// Seed of the random steer's phases [`manoeuvre.seed`]. Default 1.
+    /// Seed of the random steer's phases `manoeuvre.seed`. Default 1.
     pub seed: i32,
 }
 

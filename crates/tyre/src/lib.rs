@@ -291,6 +291,7 @@ impl TyreParams {
     /// [`RELAXATION_LOAD_FLOOR`] of the nominal load the file's lengths are held at their
     /// value there: they vanish with the load, and a vanishing length would make the slip
     /// states infinitely fast at lift-off.
+    #[allow(clippy::too_many_arguments)] // the slips, load and speeds of one wheel, as the ODE has them
     pub fn slip_rates_at(
         &self,
         fz: f64,

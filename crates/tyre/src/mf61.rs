@@ -12,6 +12,7 @@
 //! (crate-level docs) are the negatives of those; `F_x`, `F_y`, `M_z` are the same axes.
 
 use serde::{Deserialize, Serialize};
+use std::f64::consts::FRAC_PI_2;
 
 use crate::elementary::{atan, cos, cos_atan, sin};
 use crate::magic_formula::ellipse_radius;
@@ -152,10 +153,10 @@ coefficients! {
     FZMAX = 0.0, Force, Optional;
     KPUMIN = -1.0, One, Optional;
     KPUMAX = 1.0, One, Optional;
-    ALPMIN = -1.5707963267948966, Angle, Optional;
-    ALPMAX = 1.5707963267948966, Angle, Optional;
-    CAMMIN = -1.5707963267948966, Angle, Optional;
-    CAMMAX = 1.5707963267948966, Angle, Optional;
+    ALPMIN = -FRAC_PI_2, Angle, Optional;
+    ALPMAX = FRAC_PI_2, Angle, Optional;
+    CAMMIN = -FRAC_PI_2, Angle, Optional;
+    CAMMAX = FRAC_PI_2, Angle, Optional;
     // [SCALING_COEFFICIENTS]
     LFZO = 1.0, One, Optional;
     LCX = 1.0, One, Optional;
@@ -535,6 +536,8 @@ impl Mf61 {
         mu_scale: f64,
         vx: f64,
     ) -> TyreForces {
+        // `!(fz > 0.0)` is meant: it rejects NaN too.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(fz > 0.0) {
             return TyreForces {
                 fx: 0.0,

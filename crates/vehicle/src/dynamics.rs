@@ -517,6 +517,7 @@ struct Tyres {
 /// Wheel kinematics, geometric steering (cached per input), tyre forces and compliance
 /// steer (Hac eq 18).
 #[inline(always)]
+#[allow(clippy::too_many_arguments)] // one stage of `eval`: what it reads of the others
 fn tyres(
     p: &Params,
     d: &Derived,

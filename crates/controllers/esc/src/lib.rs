@@ -539,8 +539,8 @@ impl Esc {
             let force = 2.0 * moment.abs() / p.track;
             demand[k] = (force * p.wheel_radius).min(p.max_brake);
         }
-        for k in 0..4 {
-            self.o.esc_brake[k] = lag(self.o.esc_brake[k], demand[k], p.brake_tau, h);
+        for (brake, d) in self.o.esc_brake.iter_mut().zip(demand) {
+            *brake = lag(*brake, d, p.brake_tau, h);
         }
         self.o.reference = r_ref;
         self.o.moment = moment;

@@ -445,7 +445,14 @@ impl Skyhook {
             p.cg_to_front - p.wheelbase
         };
         let t = p.track[k / 2];
-        (x, if k % 2 == 0 { 0.5 * t } else { -0.5 * t })
+        (
+            x,
+            if k.is_multiple_of(2) {
+                0.5 * t
+            } else {
+                -0.5 * t
+            },
+        )
     }
 
     /// The damping scale the law asks for at body velocity `vb` and extension rate `vrel`
