@@ -21,9 +21,11 @@ values it holds. `fmpy_parameter_set` turns a system's bindings into the paramet
 takes (Enumerations as numbers, Booleans as 0/1), so the files run there too.
 """
 from dataclasses import dataclass, field
+from functools import lru_cache
 import math
 import shutil
 import tempfile
+import weakref
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
@@ -43,6 +45,18 @@ NS = {
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
 }
 ANNOTATION = "org.chassis-fmu.cosimulation"
+
+
+@lru_cache(maxsize=None)
+def _fmu(path):
+    """The FMU at `path`, extracted once per process."""
+    return ChassisFMU(path)
+
+
+def _page(fmu):
+    """The variables page of an FMU of this project."""
+    name = fmu.md.modelName
+    return "docs/variables.md" if name == "Chassis" else f"docs/variables-{name.lower()}.md"
 
 
 @dataclass
@@ -87,7 +101,7 @@ def write_ssp(system, path):
     ET.register_namespace("ssc", NS["ssc"])
     ET.register_namespace("ssv", NS["ssv"])
     q = lambda ns, tag: f"{{{NS[ns]}}}{tag}"  # noqa: E731
-    fmus = {c.name: ChassisFMU(c.fmu) for c in system.components}
+    fmus = {c.name: _fmu(c.fmu) for c in system.components}
     root = ET.Element(q("ssd", "SystemStructureDescription"), {"version": "1.0", "name": system.name})
     sysel = ET.SubElement(root, q("ssd", "System"), {"name": system.name, "description": system.description})
     elements = ET.SubElement(sysel, q("ssd", "Elements"))
@@ -187,6 +201,7 @@ def read_ssp(path):
                 step = float(a.find("CommunicationStep").get("value"))
     system = System(ssd.system.name, ssd.system.description or "", components, connections, stop, step)
     system.folder = folder
+    weakref.finalize(system, shutil.rmtree, str(folder), True)
     return system
 
 
@@ -197,7 +212,7 @@ def fmpy_parameter_set(system):
     from fmpy.ssp.ssd import Parameter, ParameterSet
     pset = ParameterSet(name=system.name)
     for c in system.components:
-        fmu = ChassisFMU(c.fmu)
+        fmu = _fmu(c.fmu)
         for name, value in c.parameters.items():
             v = fmu.var(name)
             x = fmu.check_value(name, value)
@@ -330,7 +345,12 @@ def cosimulate(system, stop_time=None, step=None, record=(), parameters=None):
             raise ToolkitError(f"parameter '{key}': give it as component.name with a component of {system.name} "
                                f"({', '.join(comps)})")
         comps[comp].parameters[name] = value
-    fmus = {n: ChassisFMU(c.fmu) for n, c in comps.items()}
+    fmus = {n: _fmu(c.fmu) for n, c in comps.items()}
+    for key in parameters or {}:
+        comp, _, name = key.partition(".")
+        if name not in fmus[comp].variables:
+            raise ToolkitError(f"parameter '{key}': {comp} ({fmus[comp].md.modelName}.fmu) has no variable '{name}'; "
+                               f"{_page(fmus[comp])} lists them")
     for a, out, b, inp in system.connections:
         if a not in comps or b not in comps:
             raise ToolkitError(f"connection {a}.{out} -> {b}.{inp}: unknown component")
@@ -369,7 +389,7 @@ RIDE_SETTLE_S = 2.0  # as the toolkit's ride analysis: the first seconds are the
 
 def identifiers(system):
     """{component: model identifier}."""
-    return {c.name: ChassisFMU(c.fmu).md.coSimulation.modelIdentifier for c in system.components}
+    return {c.name: _fmu(c.fmu).md.coSimulation.modelIdentifier for c in system.components}
 
 
 def report_record(system):
@@ -411,11 +431,11 @@ def report(system, result):
             lines.append(f"{'ISO 2631-1 a_w':<28} {aw:.3f} m/s2 (vertical, W_k, after {RIDE_SETTLE_S:g} s)")
             lines.append(f"{'dynamic tyre load':<28} " + ", ".join(f"{w} {x:.3f}" for w, x in zip(("fl", "fr", "rl", "rr"), dyn))
                          + " (RMS of F_z about its mean / mean)")
-    if chassis and ChassisFMU(system.component(chassis).fmu).item_name(
+    if chassis and _fmu(system.component(chassis).fmu).item_name(
             "manoeuvre.kind", int(result.final(f"{chassis}.manoeuvre.kind"))) == "sineWithDwell":
         r1, r2 = result.final(f"{chassis}.monitor.swd.yawRateRatio1000"), result.final(f"{chassis}.monitor.swd.yawRateRatio1750")
         y = result.final(f"{chassis}.monitor.swd.lateralDisplacement")
-        mass = ChassisFMU(system.component(chassis).fmu).values(
+        mass = _fmu(system.component(chassis).fmu).values(
             {k: v for k, v in system.component(chassis).parameters.items()}, ["vehicle.mass"])["vehicle.mass"]
         limit_y = SWD_DISPLACEMENT[mass <= SWD_GVWR_LIGHT]
         known = all(t_end >= result.final(f"{chassis}.monitor.swd.{n}") - 1e-9

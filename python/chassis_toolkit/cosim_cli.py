@@ -16,6 +16,15 @@ def _pairs(pairs, what):
     return out
 
 
+def _seconds(text, what):
+    if text is None:
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise ToolkitError(f"{what} '{text}': give a number of seconds") from None
+
+
 def _figure(system, runs, path):
     """Yaw rate and steering for a sine with dwell, path and cross-track error for a
     driver, body acceleration for a ride: the panels the system's report reads."""
@@ -51,8 +60,8 @@ def cmd_cosim(a):
     system = read_ssp(a.system)
     params = _pairs(a.param, "--param")
     record = report_record(system)
-    stop = float(a.stop_time) if a.stop_time is not None else None
-    step = float(a.step) if a.step is not None else None
+    stop = _seconds(a.stop_time, "--stop-time")
+    step = _seconds(a.step, "--step")
     res = cosimulate(system, stop_time=stop, step=step, record=record, parameters=params)
     summary, lines = report(system, res)
     runs = [("as in the file", res)]
