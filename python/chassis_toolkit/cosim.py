@@ -20,12 +20,12 @@ initial outputs, and labels each sample with the time at the start of the step w
 values it holds. `fmpy_parameter_set` turns a system's bindings into the parameter set it
 takes (Enumerations as numbers, Booleans as 0/1), so the files run there too.
 """
+import atexit
 from dataclasses import dataclass, field
 from functools import lru_cache
 import math
 import shutil
 import tempfile
-import weakref
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
@@ -169,8 +169,8 @@ def write_ssp(system, path):
 
 
 def read_ssp(path):
-    """The `System` of an SSP file (fmpy's SSD reader; FMUs extracted to a temporary folder
-    that lives as long as the returned system's `folder`)."""
+    """The `System` of an SSP file (fmpy's SSD reader; FMUs extracted to a temporary folder,
+    `system.folder`, removed when the process ends)."""
     from fmpy.ssp.ssd import read_ssd
     path = Path(path)
     if not path.is_file() or not zipfile.is_zipfile(path):
@@ -201,7 +201,8 @@ def read_ssp(path):
                 step = float(a.find("CommunicationStep").get("value"))
     system = System(ssd.system.name, ssd.system.description or "", components, connections, stop, step)
     system.folder = folder
-    weakref.finalize(system, shutil.rmtree, str(folder), True)
+    # Removed at exit, not with the system: a component's FMU path may outlive it.
+    atexit.register(shutil.rmtree, str(folder), True)
     return system
 
 
