@@ -19,7 +19,7 @@ fmi2::export!(Driver);
 
 use controller_common::{self as cc, real_field, Kind};
 use course::{touches, Course};
-use fmi2::model::{DefaultExperiment, InstantiateContext, Log, Model, StepError};
+use fmi2::model::{DefaultExperiment, InstantiateContext, Log, Model, SetRecord, StepError};
 use fmi2::variable::{Accessor, EnumType, Unit, Variable};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -498,8 +498,14 @@ impl Model for Driver {
     fn setup_experiment(&mut self, _tol: Option<f64>, start_time: f64, _stop: Option<f64>) {
         self.time = start_time;
     }
-    fn exit_initialization(&mut self, _log: &mut dyn Log) -> Result<(), String> {
+    /// The course is built whenever something was set in Initialization Mode, so
+    /// `course.length` reads the course the run will use (and a bad course file is reported
+    /// at once).
+    fn evaluate(&mut self, _set: &SetRecord, _log: &mut dyn Log) -> Result<(), String> {
         self.course = self.build_course()?;
+        Ok(())
+    }
+    fn exit_initialization(&mut self, _log: &mut dyn Log) -> Result<(), String> {
         self.hit = vec![false; self.course.cones.len()];
         self.hint = 0;
         // Find the start on the whole path (the windowed search starts from its nearest point).

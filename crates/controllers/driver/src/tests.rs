@@ -24,6 +24,8 @@ fn settles_on_a_circle_at_the_kinematic_steer_angle() {
     d.set("course.laps", 1.0);
     d.set("body.speed", u);
     d.set("speed.target", u);
+    // Read in Initialization Mode, the length is the course's already.
+    assert!((d.get("course.length") - std::f64::consts::TAU * r).abs() < 1e-9);
     assert_eq!(d.exit_init(), fmi2OK);
     let (mut x, mut y, mut psi) = (0.0f64, 0.0f64, 0.0f64);
     let h = 1e-3;
