@@ -439,6 +439,32 @@ impl Args {
         Ok(parsed)
     }
 
+    /// With no binary given, the host's `lib<lib>.so` of the workspace's release build
+    /// (`$CARGO_TARGET_DIR` or `<root>/target`), refused with the command that builds it
+    /// (`cargo build --release -p <package>`) when it is not there.
+    pub fn or_release_library(
+        &mut self,
+        root: &Path,
+        lib: &str,
+        package: &str,
+    ) -> Result<(), Error> {
+        if !self.binaries.is_empty() {
+            return Ok(());
+        }
+        let target = std::env::var_os("CARGO_TARGET_DIR")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| root.join("target"));
+        let so = target.join("release").join(format!("lib{lib}.so"));
+        if !so.exists() {
+            return err(format!(
+                "no shared library at {} (build it first: cargo build --release -p {package}, or pass --lib PATH)",
+                so.display()
+            ));
+        }
+        self.binaries.push((Platform::host()?, so));
+        Ok(())
+    }
+
     /// Whether the extra flag `flag` was given.
     pub fn has(&self, flag: &str) -> bool {
         self.flags.iter().any(|f| f == flag)

@@ -15,7 +15,7 @@
 
 use chassis::Chassis;
 use fmi2::model::Model;
-use fmi2_package::{Args, Error, Platform};
+use fmi2_package::{Args, Error};
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -65,19 +65,8 @@ fn run() -> Result<(), (Error, u8)> {
     if args.has(GENERATE_ONLY) {
         return Ok(());
     }
-    if args.binaries.is_empty() {
-        let target = std::env::var_os("CARGO_TARGET_DIR")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| root.join("target"));
-        let lib = target.join("release").join("libchassis.so");
-        if !lib.exists() {
-            return Err(fail(Error(format!(
-                "no shared library at {} (build it first: cargo build --release -p chassis, or pass --lib PATH)",
-                lib.display()
-            ))));
-        }
-        args.binaries.push((Platform::host().map_err(fail)?, lib));
-    }
+    args.or_release_library(&root, "chassis", "chassis")
+        .map_err(fail)?;
     args.resources.get_or_insert_with(|| root.join("resources"));
     if let Some(e) = fmi2_package::stale_guid::<Chassis>() {
         let why = if args.has(NO_WRITE_SOURCES) {

@@ -6,7 +6,7 @@
 //! `modelDescription/<Id>.xml` and `docs/variables-<id>.md`, as Chassis's package step does.
 
 use fmi2::model::Model;
-use fmi2_package::{Args, Error, Platform};
+use fmi2_package::{Args, Error};
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -21,19 +21,7 @@ fn root() -> PathBuf {
 fn run<M: Model>(lib: &str, crate_dir: &str) -> Result<(), Error> {
     let root = root();
     let mut args = Args::parse(std::env::args().skip(1), &[NO_WRITE_SOURCES])?;
-    if args.binaries.is_empty() {
-        let target = std::env::var_os("CARGO_TARGET_DIR")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| root.join("target"));
-        let so = target.join("release").join(format!("lib{lib}.so"));
-        if !so.exists() {
-            return Err(Error(format!(
-                "no shared library at {} (build it first: cargo build --release -p {lib}-fmu, or pass --lib PATH)",
-                so.display()
-            )));
-        }
-        args.binaries.push((Platform::host()?, so));
-    }
+    args.or_release_library(&root, lib, &format!("{lib}-fmu"))?;
     let resources = root.join(crate_dir).join("resources");
     if args.resources.is_none() && resources.is_dir() {
         args.resources = Some(resources);
